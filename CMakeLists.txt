@@ -1,0 +1,31 @@
+# Particle fluid (Clavet et al. 2005) for Box2D games: core library, demos, tests, benchmarks.
+cmake_minimum_required(VERSION 3.25)
+project(box2d_fluid VERSION 0.1.0 LANGUAGES CXX)
+
+option(FLUID_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(FLUID_BUILD_DEMOS "Build the headless demo executables" ON)
+option(FLUID_BUILD_BENCH "Build the benchmarks" ON)
+option(FLUID_BUILD_VIEWER "Build the SDL2 viewer when SDL2 is found" ON)
+option(FLUID_NATIVE "Compile for the host's instruction set (-march=native)" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra)
+if(FLUID_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+add_subdirectory(fluid)
+if(FLUID_BUILD_DEMOS OR FLUID_BUILD_TESTS OR FLUID_BUILD_BENCH)
+  add_subdirectory(demos)
+endif()
+if(FLUID_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,137 @@
+// fluid-demo's command line (see command_line.h).
+#include "command_line.h"
+
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstdlib>
+
+#include "scenes/scene_registry.h"
+
+namespace fluid_demo {
+namespace {
+
+bool parseInt(const std::string& text, long long min, int& out) {
+    if (text.empty()) return false;
+    errno = 0;
+    char* end = nullptr;
+    const long long value = std::strtoll(text.c_str(), &end, 10);
+    if (errno != 0 || *end != '\0' || value < min || value > INT_MAX) return false;
+    out = static_cast<int>(value);
+    return true;
+}
+
+bool parsePositiveSeconds(const std::string& text, float& out) {
+    if (text.empty()) return false;
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (errno != 0 || *end != '\0' || !std::isfinite(value) || !(value > 0.0)) return false;
+    const float asFloat = static_cast<float>(value);
+    if (!(asFloat > 0.0f) || !std::isfinite(asFloat)) return false;
+    out = asFloat;
+    return true;
+}
+
+bool isPreset(const std::string& name) { return name == "fast" || name == "balanced" || name == "accurate"; }
+
+}  // namespace
+
+std::string helpText() {
+    std::string text =
+        "usage: fluid-demo [flags]\n"
+        "Runs a registered scene headless and reports what it measured.\n"
+        "\n"
+        "  --list            print the scene names, one per line, and exit\n"
+        "  --scene NAME      scene to run (default dam_break)\n"
+        "  --steps N         frames to run, N >= 0 (default: the scene's, long enough to settle)\n"
+        "  --dt S            frame length in seconds, S > 0 (default 1/60)\n"
+        "  --substeps K      substeps per frame, K >= 0; 0 = the solver's adaptive choice (default 0)\n"
+        "  --particles N     about N particles, N > 0; the scene scales its spacing (default: the scene's)\n"
+        "  --threads T       worker threads, T >= 1 (accepted; the library has no threads yet)\n"
+        "  --frames DIR      write PNG images DIR/<scene>_00000.png, ... (DIR is created if missing);\n"
+        "                    image k shows the state after k * N steps (image 0: the initial state)\n"
+        "  --every N         with --frames: an image every N steps, N >= 1 (default 1)\n"
+        "  --preset NAME     fast, balanced or accurate (accepted; a no-op until the library has presets)\n"
+        "  --json            print one JSON object with the run's figures as the last line on stdout\n"
+        "  --help            print this text and exit\n"
+        "\n"
+        "Progress goes to stderr. Exit status: 0 ok, 1 the library reported an error or the state became\n"
+        "non-finite, 2 bad command line.\n"
+        "\n"
+        "scenes:\n";
+    for (const scenes::SceneInfo& info : scenes::sceneList()) {
+        text += "  ";
+        text += info.name;
+        text += " - ";
+        text += info.description;
+        text += '\n';
+    }
+    return text;
+}
+
+ParseResult parseCommandLine(int argc, char** argv) {
+    ParseResult result;
+    DemoOptions& o = result.options;
+    auto fail = [&result](const std::string& message) {
+        result.ok = false;
+        result.error = message;
+        return result;
+    };
+
+    for (int i = 1; i < argc; ++i) {
+        std::string flag = argv[i];
+        std::string value;
+        bool hasInlineValue = false;
+        const std::size_t equals = flag.find('=');
+        if (flag.rfind("--", 0) == 0 && equals != std::string::npos) {
+            value = flag.substr(equals + 1);
+            flag = flag.substr(0, equals);
+            hasInlineValue = true;
+        }
+        const bool takesValue = flag == "--scene" || flag == "--steps" || flag == "--dt" ||
+                                flag == "--substeps" || flag == "--particles" || flag == "--threads" ||
+                                flag == "--frames" || flag == "--every" || flag == "--preset";
+        const bool isSwitch = flag == "--help" || flag == "-h" || flag == "--list" || flag == "--json";
+        if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
+        if (isSwitch && hasInlineValue) return fail(flag + " takes no value");
+        if (takesValue && !hasInlineValue) {
+            if (i + 1 >= argc) return fail(flag + " needs a value (see --help)");
+            value = argv[++i];
+        }
+
+        if (flag == "--help" || flag == "-h") {
+            o.help = true;
+        } else if (flag == "--list") {
+            o.list = true;
+        } else if (flag == "--json") {
+            o.json = true;
+        } else if (flag == "--scene") {
+            if (!scenes::findScene(value)) return fail("--scene: unknown scene '" + value + "' (see --list)");
+            o.scene = value;
+        } else if (flag == "--steps") {
+            if (!parseInt(value, 0, o.steps)) return fail("--steps must be an integer >= 0 (got " + value + ")");
+        } else if (flag == "--dt") {
+            if (!parsePositiveSeconds(value, o.dt))
+                return fail("--dt must be a positive number of seconds (got " + value + ")");
+        } else if (flag == "--substeps") {
+            if (!parseInt(value, 0, o.substeps))
+                return fail("--substeps must be an integer >= 0, 0 = adaptive (got " + value + ")");
+        } else if (flag == "--particles") {
+            if (!parseInt(value, 1, o.particles)) return fail("--particles must be an integer > 0 (got " + value + ")");
+        } else if (flag == "--threads") {
+            if (!parseInt(value, 1, o.threads)) return fail("--threads must be an integer >= 1 (got " + value + ")");
+        } else if (flag == "--frames") {
+            if (value.empty()) return fail("--frames needs a folder name");
+            o.framesDir = value;
+        } else if (flag == "--every") {
+            if (!parseInt(value, 1, o.every)) return fail("--every must be an integer >= 1 (got " + value + ")");
+        } else if (flag == "--preset") {
+            if (!isPreset(value)) return fail("--preset must be fast, balanced or accurate (got " + value + ")");
+            o.preset = value;
+        }
+    }
+    return result;
+}
+
+}  // namespace fluid_demo

@@ -1,0 +1,38 @@
+// fluid-demo's command line: the flags of DESIGN.md's executable contract, parsed and checked.
+#pragma once
+
+#include <string>
+
+namespace fluid_demo {
+
+/// Everything the command line can set. -1 / empty = not given (the scene's default).
+struct DemoOptions {
+    bool help = false;
+    bool list = false;
+    bool json = false;
+    std::string scene = "dam_break";
+    int steps = -1;        ///< frames to run; -1 = the scene's default
+    float dt = 1.0f / 60.0f;
+    int substeps = 0;      ///< 0 = adaptive
+    int particles = 0;     ///< 0 = the scene's default
+    int threads = 1;
+    std::string framesDir; ///< empty = no images
+    int every = 1;         ///< write an image every N steps
+    std::string preset;    ///< "fast", "balanced" or "accurate"; stored, a no-op until presets exist
+};
+
+/// Outcome of parsing: ok, or the message for stderr (fluid-demo then exits with status 2).
+struct ParseResult {
+    DemoOptions options;
+    bool ok = true;
+    std::string error;
+};
+
+/// Parses argv (flags as "--flag value" or "--flag=value"). Rejects unknown flags, missing and
+/// non-numeric values, out-of-range numbers and unknown scene or preset names, naming the flag.
+ParseResult parseCommandLine(int argc, char** argv);
+
+/// The --help text.
+std::string helpText();
+
+}  // namespace fluid_demo

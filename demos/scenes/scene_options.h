@@ -1,0 +1,24 @@
+// Options a scene is created with (fluid-demo's flags, a test's or a benchmark's settings).
+#pragma once
+
+#include <string>
+
+namespace scenes {
+
+/// What a caller may ask of a scene. Every scene accepts every option; one that does not apply is ignored.
+struct SceneOptions {
+    /// About how many particles to create; the scene scales its particle spacing to match. 0 = the scene's default.
+    int particles = 0;
+    /// Frame length passed to every World::step [s], > 0.
+    float dt = 1.0f / 60.0f;
+    /// Substeps per frame: 0 = the solver's adaptive choice, else a fixed count.
+    int substeps = 0;
+    /// Worker threads. Accepted and stored; the library has no threads yet.
+    int threads = 1;
+    /// Number of rigid crates for scenes with bodies; -1 = the scene's default. Unused until bodies exist.
+    int crates = -1;
+    /// Name of a library preset ("fast", "balanced", "accurate"); empty = none. Stored; a no-op until presets exist.
+    std::string preset;
+};
+
+}  // namespace scenes

@@ -1,0 +1,27 @@
+# Core library `fluid`: no Box2D header anywhere below this folder.
+add_library(fluid
+  src/world.cpp
+  src/world_validation.cpp
+  src/particle_store.cpp
+  src/neighbor_grid.cpp
+  src/material_table.cpp
+  src/substep_planner.cpp
+  src/lattice_fill.cpp
+  src/nozzle.cpp
+  src/profile.cpp
+  src/passes/apply_gravity.cpp
+  src/passes/predict_positions.cpp
+  src/passes/apply_viscosity.cpp
+  src/passes/relax_double_density.cpp
+  src/passes/collide_container.cpp
+  src/passes/update_velocities.cpp
+)
+add_library(fluid::fluid ALIAS fluid)
+target_include_directories(fluid
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The pair loops vectorise only when the compiler may reorder float sums and ignore errno; these
+# flags stay on the hot pass files (same binary every run, so results stay deterministic).
+set_source_files_properties(
+  src/passes/apply_viscosity.cpp src/passes/relax_double_density.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fassociative-math;-fno-signed-zeros")

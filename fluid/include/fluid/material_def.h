@@ -1,0 +1,49 @@
+// Definition of a fluid material (Clavet et al. 2005 parameters in SI units), validated on creation.
+#pragma once
+
+#include <cstdint>
+
+namespace fluid {
+
+/// Index of a material in its world, returned by World::createMaterial.
+using MaterialId = std::uint16_t;
+
+/// A fluid material. Several materials can share a world; a pair of particles of different materials
+/// mixes their parameters as documented on each field ("pair:").
+struct MaterialDef {
+    /// Mass per area of the fluid [kg/m^2] (2D). Particle mass = density * spacing^2. It is the mass the
+    /// Box2D coupling sees; it does not enter the fluid's own pressure (which uses restDensity).
+    /// Pair: the relaxation displacement is split between two particles in inverse proportion to mass.
+    float density = 1000.0f;
+
+    /// Pressure stiffness k of Clavet's P = k (rho - rho0) [m/s^2]. 0 = automatic: the stiffness that
+    /// keeps the mean compression of the deepest fluid column at SolverDef::targetDensityError, from
+    /// the compression law in docs (recomputed every step from the measured fluid depth).
+    /// Each particle's pressure uses its own material's stiffness (no pair mix needed).
+    float stiffness = 0.0f;
+
+    /// Near-pressure stiffness as a fraction of stiffness: kNear = nearStiffnessRatio * k [-].
+    /// Near-pressure only repels; it gives surface tension and stops clustering (Clavet §4).
+    float nearStiffnessRatio = 0.2f;
+
+    /// Density the fluid rests at, as Clavet's dimensionless kernel sum (not kg/m^2). 0 = that of a
+    /// square lattice at the world's spacing. The pressure's zero point, Clavet's rho0, is set above it
+    /// by the near-pressure offset so that the fluid really rests there (World::pressureRestDensity).
+    float restDensity = 0.0f;
+
+    /// Linear viscosity sigma of Clavet §5.3 [1/s]. Pair: arithmetic mean of the two materials.
+    float viscositySigma = 0.0f;
+
+    /// Quadratic viscosity beta of Clavet §5.3 [1/m]; a small value stops fast particles
+    /// interpenetrating. Pair: arithmetic mean of the two materials.
+    float viscosityBeta = 0.0f;
+
+    /// Coulomb friction coefficient against container walls [-]; combined with the container's as
+    /// sqrt(a * b), as Box2D mixes fixture friction.
+    float friction = 1.0f;
+
+    /// Default particle colour, 0xAARRGGBB.
+    std::uint32_t color = 0xff3080ffu;
+};
+
+}  // namespace fluid

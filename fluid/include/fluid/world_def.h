@@ -1,0 +1,52 @@
+// Definition of a fluid world: particle spacing, gravity, the optional static container, and the
+// substep and relaxation settings of the solver. Every field has SI units and a default.
+#pragma once
+
+#include "fluid/math.h"
+
+namespace fluid {
+
+/// Factor between particle spacing and the default interaction radius h: 2.5 gives about 20
+/// neighbours per particle on a square lattice.
+inline constexpr float kDefaultRadiusFactor = 2.5f;
+
+/// A static axis-aligned box of walls that holds the fluid in scenes without Box2D.
+struct ContainerDef {
+    bool enabled = false;  ///< no container when false (the pass is skipped)
+    Aabb box;              ///< inner faces of the walls [m]
+    float friction = 0.5f; ///< Coulomb friction coefficient of the walls [-]
+};
+
+/// How step(dt) splits a frame into substeps and how hard each substep relaxes.
+struct SolverDef {
+    /// Substeps per step: 0 = adaptive (from the fastest particle and the stiffness), else fixed.
+    int substeps = 0;
+    /// Upper bound of adaptive substeps per step, so a frame's cost is bounded [-].
+    int maxSubsteps = 48;
+    /// Double-density-relaxation sweeps per substep (Gauss-Seidel sweeps of Clavet §4) [-].
+    int relaxationIterations = 1;
+    /// Mean compression |rho/rho0 - 1| that automatic stiffness aims at in the deepest column [-].
+    float targetDensityError = 0.01f;
+    /// Largest dimensionless stiffness kappa = k dt^2 / h per substep; substeps are added (adaptive)
+    /// or the stiffness is capped (fixed substeps, or at maxSubsteps) to stay below it [-].
+    float stabilityLimit = 0.08f;
+    /// Largest distance a particle may move in one substep, as a fraction of h (adaptive mode) [-].
+    float maxMoveFraction = 0.25f;
+};
+
+/// Everything needed to create a World.
+struct WorldDef {
+    /// Rest distance between neighbouring particles [m]; sets particle mass and the kernel radius.
+    float particleSpacing = 0.02f;
+    /// Interaction radius h [m]; 0 = kDefaultRadiusFactor * particleSpacing.
+    float interactionRadius = 0.0f;
+    /// Gravity acceleration [m/s^2].
+    Vec2 gravity{0.0f, -9.81f};
+    /// Where the world's local (0, 0) lies in the caller's global frame [m]. All positions the API
+    /// takes and returns are local floats; see World::shiftOrigin.
+    Vec2d origin;
+    ContainerDef container;
+    SolverDef solver;
+};
+
+}  // namespace fluid

@@ -1,0 +1,87 @@
+// Derived material parameters and the rest-lattice calibration of Clavet's rho0.
+#include "material_table.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fluid {
+
+LatticeSums computeLatticeSums(float radiusOverSpacing) {
+    LatticeSums s;
+    const int reach = static_cast<int>(std::ceil(radiusOverSpacing));
+    double d = 0, dn = 0, a = 0, b = 0;
+    for (int i = -reach; i <= reach; ++i) {
+        for (int j = -reach; j <= reach; ++j) {
+            if (i == 0 && j == 0) continue;
+            const double q = std::sqrt(double(i * i + j * j)) / radiusOverSpacing;
+            if (q >= 1.0) continue;
+            const double u = 1.0 - q;
+            d += u * u;
+            dn += u * u * u;
+            a += u * q;
+            b += u * u * q;
+        }
+    }
+    s.density = static_cast<float>(d);
+    s.nearDensity = static_cast<float>(dn);
+    s.pressureMoment = static_cast<float>(a);
+    s.nearPressureMoment = static_cast<float>(b);
+    return s;
+}
+
+float nearPressureOffset(const LatticeSums& s, float nearStiffnessRatio) {
+    return nearStiffnessRatio * s.nearDensity * s.nearPressureMoment / s.pressureMoment;
+}
+
+float compressionConstant(const LatticeSums& s) { return 2.0f / (s.pressureMoment * s.density); }
+
+void MaterialTable::add(const MaterialDef& def, float spacing, float rest, float rho0) {
+    defs_.push_back(def);
+    restDensity.push_back(rest);
+    pressureRest.push_back(rho0);
+    stiffness.push_back(def.stiffness);
+    nearStiffness.push_back(def.stiffness * def.nearStiffnessRatio);
+    sigma.push_back(def.viscositySigma);
+    beta.push_back(def.viscosityBeta);
+    mass.push_back(def.density * spacing * spacing);
+    friction.push_back(def.friction);
+}
+
+bool MaterialTable::setStepStiffness(float autoStiffness, float maxStiffness) {
+    bool capped = false;
+    for (std::size_t m = 0; m < defs_.size(); ++m) {
+        const float nr = defs_[m].nearStiffnessRatio;
+        float k = defs_[m].stiffness > 0.0f ? defs_[m].stiffness : autoStiffness;
+        // The stability cap applies to the total stiffness (1 + nr) k.
+        if ((1.0f + nr) * k > maxStiffness) {
+            k = maxStiffness / (1.0f + nr);
+            capped = true;
+        }
+        stiffness[m] = k;
+        nearStiffness[m] = nr * k;
+    }
+    return capped;
+}
+
+float MaterialTable::largestRequestedStiffness(float autoStiffness) const {
+    float largest = 0.0f;
+    for (const MaterialDef& d : defs_) {
+        const float k = d.stiffness > 0.0f ? d.stiffness : autoStiffness;
+        largest = std::max(largest, (1.0f + d.nearStiffnessRatio) * k);
+    }
+    return largest;
+}
+
+bool MaterialTable::anyViscous() const {
+    for (const MaterialDef& d : defs_)
+        if (d.viscositySigma > 0.0f || d.viscosityBeta > 0.0f) return true;
+    return false;
+}
+
+bool MaterialTable::uniformMass() const {
+    for (float m : mass)
+        if (m != mass.front()) return false;
+    return true;
+}
+
+}  // namespace fluid

@@ -1,0 +1,123 @@
+// Counting-sort neighbour grid; see neighbor_grid.h for the key scheme.
+#include "neighbor_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fluid {
+namespace {
+
+std::uint64_t nextPowerOfTwo(std::uint64_t v) {
+    std::uint64_t p = 1;
+    while (p < v) p <<= 1;
+    return p;
+}
+
+// Cell coordinate of a value relative to the lowest one, clamped so that far-away (or huge)
+// coordinates stay representable; clamped particles share a cell, and pair loops check distances.
+std::int32_t cellCoordinate(float value, float lowest, float inverseCell) {
+    const float c = std::floor((value - lowest) * inverseCell);
+    constexpr float kMaxCell = 1073741823.0f;  // 2^30 - 1
+    return static_cast<std::int32_t>(std::min(std::max(c, 0.0f), kMaxCell));
+}
+
+}  // namespace
+
+void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
+    const std::size_t count = static_cast<std::size_t>(n);
+    order_.resize(count);
+    cellX_.resize(count);
+    cellY_.resize(count);
+    key_.resize(count);
+    sortedCellX_.resize(count);
+    sortedCellY_.resize(count);
+    runs_.clear();
+    tableSize_ = nextPowerOfTwo(std::max<std::uint64_t>(1024, 4 * count));
+    bucketStart_.assign(tableSize_ + 1, 0);
+    if (n == 0) {
+        exact_ = true;
+        return;
+    }
+
+    float lowX = positions[0].x, lowY = positions[0].y;
+    for (int i = 1; i < n; ++i) {
+        lowX = std::min(lowX, positions[i].x);
+        lowY = std::min(lowY, positions[i].y);
+    }
+    const float inverseCell = 1.0f / cellSize;
+    std::int32_t maxX = 0, maxY = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        cellX_[i] = cellCoordinate(positions[i].x, lowX, inverseCell);
+        cellY_[i] = cellCoordinate(positions[i].y, lowY, inverseCell);
+        maxX = std::max(maxX, cellX_[i]);
+        maxY = std::max(maxY, cellY_[i]);
+    }
+    width_ = static_cast<std::int64_t>(std::min<std::uint64_t>(nextPowerOfTwo(std::uint64_t(maxX) + 1), tableSize_));
+    rows_ = std::int64_t(maxY) + 1;
+    exact_ = width_ > maxX && static_cast<std::uint64_t>(width_) * static_cast<std::uint64_t>(rows_) <= tableSize_;
+
+    // Counting sort by key; stable, so the result depends only on the input order.
+    for (std::size_t i = 0; i < count; ++i) {
+        key_[i] = static_cast<std::uint32_t>(keyOf(cellX_[i], cellY_[i]));
+        ++bucketStart_[key_[i] + 1];
+    }
+    for (std::uint64_t k = 0; k < tableSize_; ++k) bucketStart_[k + 1] += bucketStart_[k];
+    // bucketStart_ now holds starts; use a running cursor per bucket by counting from the start.
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t k = key_[i];
+        const std::uint32_t at = bucketStart_[k]++;
+        order_[at] = static_cast<int>(i);
+    }
+    // Each cursor ended at the next bucket's start: shift back to restore the starts.
+    for (std::uint64_t k = tableSize_; k > 0; --k) bucketStart_[k] = bucketStart_[k - 1];
+    bucketStart_[0] = 0;
+
+    for (std::size_t i = 0; i < count; ++i) {
+        sortedCellX_[i] = cellX_[static_cast<std::size_t>(order_[i])];
+        sortedCellY_[i] = cellY_[static_cast<std::size_t>(order_[i])];
+    }
+    // Runs of equal cell coordinates (one per bucket when the table is exact).
+    int begin = 0;
+    for (int i = 1; i <= n; ++i) {
+        if (i == n || sortedCellX_[i] != sortedCellX_[begin] || sortedCellY_[i] != sortedCellY_[begin]) {
+            runs_.push_back(CellRun{begin, i, sortedCellX_[begin], sortedCellY_[begin]});
+            begin = i;
+        }
+    }
+}
+
+void NeighborGrid::gatherCandidates(std::int32_t cellX, std::int32_t cellY, std::vector<int>& out) const {
+    if (exact_) {
+        // Three contiguous key runs, one per row; clipped to the table's rows and width.
+        const std::int64_t x0 = std::max<std::int64_t>(cellX - 1, 0);
+        const std::int64_t x1 = std::min<std::int64_t>(cellX + 1, width_ - 1);
+        for (std::int64_t y = std::int64_t(cellY) - 1; y <= std::int64_t(cellY) + 1; ++y) {
+            if (y < 0 || y >= rows_) continue;
+            const std::uint32_t a = bucketStart_[static_cast<std::size_t>(keyOf(x0, y))];
+            const std::uint32_t b = bucketStart_[static_cast<std::size_t>(keyOf(x1, y)) + 1];
+            for (std::uint32_t j = a; j < b; ++j) out.push_back(static_cast<int>(j));
+        }
+        return;
+    }
+    // Wrapped table: visit the nine keys, keep only particles of the wanted cells, and skip a key
+    // already visited (two wanted cells may share one) so no candidate appears twice.
+    std::uint64_t visited[9];
+    int visitedCount = 0;
+    const std::size_t first = out.size();
+    for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+            const std::int64_t x = std::int64_t(cellX) + dx, y = std::int64_t(cellY) + dy;
+            if (x < 0 || y < 0) continue;
+            const std::uint64_t k = keyOf(x, y);
+            if (std::find(visited, visited + visitedCount, k) != visited + visitedCount) continue;
+            visited[visitedCount++] = k;
+            for (std::uint32_t j = bucketStart_[k]; j < bucketStart_[k + 1]; ++j) {
+                if (std::abs(sortedCellX_[j] - cellX) <= 1 && std::abs(sortedCellY_[j] - cellY) <= 1)
+                    out.push_back(static_cast<int>(j));
+            }
+        }
+    }
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+}
+
+}  // namespace fluid

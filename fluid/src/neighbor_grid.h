@@ -1,0 +1,59 @@
+// Uniform neighbour grid (cell size = interaction radius h) built by one counting sort per substep.
+//
+// Cells are keyed row-major, key = (iy * W + ix) mod M, with (ix, iy) counted from the lowest
+// occupied cell, W a power of two >= the occupied width and M a power of two >= 4N. A compact fluid
+// fits the table exactly (key = row-major index, a cell's 3x3 block is three contiguous key runs),
+// so sorting by key puts each cell's particles, and each row of cells, together in memory. Particles
+// flung far away make the table wrap: then several cells share a key and candidates are filtered by
+// their cell coordinates. Either way there is no fixed particle cap and no coordinate range limit.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "fluid/math.h"
+
+namespace fluid {
+
+/// A run of consecutive (sorted) particles that all lie in one cell.
+struct CellRun {
+    int begin = 0;
+    int end = 0;
+    std::int32_t cellX = 0;
+    std::int32_t cellY = 0;
+};
+
+class NeighborGrid {
+public:
+    /// Sorts n positions into cells of size cellSize. Afterwards order()[i] is the old index of the
+    /// particle that belongs at sorted index i; the caller permutes its columns with it.
+    void build(const Vec2* positions, int n, float cellSize);
+
+    /// Sorting permutation of the last build.
+    const std::vector<int>& order() const { return order_; }
+    /// Cells of the last build, in key order, each a run of sorted particle indices.
+    const std::vector<CellRun>& runs() const { return runs_; }
+    /// Appends to out every sorted particle index in the 3x3 cells around (cellX, cellY), in
+    /// increasing index order.
+    void gatherCandidates(std::int32_t cellX, std::int32_t cellY, std::vector<int>& out) const;
+    /// True when the table did not wrap (every key holds one cell).
+    bool exact() const { return exact_; }
+
+private:
+    std::uint64_t keyOf(std::int64_t ix, std::int64_t iy) const {
+        return static_cast<std::uint64_t>(iy * width_ + ix) & (tableSize_ - 1);
+    }
+
+    std::vector<int> order_;
+    std::vector<CellRun> runs_;
+    std::vector<std::uint32_t> bucketStart_;  // tableSize_ + 1 entries, into sorted order
+    std::vector<std::int32_t> sortedCellX_, sortedCellY_;
+    std::vector<std::int32_t> cellX_, cellY_;  // unsorted, scratch of build()
+    std::vector<std::uint32_t> key_;           // unsorted, scratch of build()
+    std::uint64_t tableSize_ = 1;
+    std::int64_t width_ = 1;
+    std::int64_t rows_ = 1;
+    bool exact_ = true;
+};
+
+}  // namespace fluid

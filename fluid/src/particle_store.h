@@ -1,0 +1,55 @@
+// Particle columns (structure of arrays) and the stable-handle table. The one place that permutes or
+// removes particles: every column moves together, so no pass ever re-sorts its own arrays.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "fluid/material_def.h"
+#include "fluid/math.h"
+#include "fluid/world.h"
+
+namespace fluid {
+
+class ParticleStore {
+public:
+    int size() const { return static_cast<int>(position.size()); }
+
+    /// Appends one particle and returns its stable handle.
+    ParticleId add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t col, std::uint64_t user);
+
+    /// Reorders every column so that new index i holds old index order[i] (order is a permutation).
+    void permute(const std::vector<int>& order);
+
+    /// Removes every particle with remove[i] != 0, keeping the others in order.
+    void removeMarked(const std::vector<std::uint8_t>& remove);
+
+    /// Current index of a handle, -1 when destroyed.
+    int indexOf(ParticleId id) const;
+    ParticleId idAt(int index) const;
+
+    // Columns, all size() long. Positions are local floats [m], velocities [m/s].
+    std::vector<Vec2> position;
+    std::vector<Vec2> previous;  ///< position at the start of the substep (Clavet's xPrev)
+    std::vector<Vec2> velocity;
+    std::vector<MaterialId> material;
+    std::vector<std::uint32_t> color;
+    std::vector<std::uint64_t> userData;
+    std::vector<std::uint32_t> slot;  ///< handle slot of each particle
+
+private:
+    template <class T>
+    void permuteColumn(std::vector<T>& column, std::vector<T>& scratch, const std::vector<int>& order);
+
+    // Handle table: slot -> current index (or -1) and generation; freed slots are reused.
+    std::vector<std::int32_t> slotIndex_;
+    std::vector<std::uint32_t> slotGeneration_;
+    std::vector<std::uint32_t> freeSlots_;
+    // Scratch of permute(), one per element type, reused so that sorting allocates nothing.
+    std::vector<Vec2> scratchVec2_;
+    std::vector<MaterialId> scratchMaterial_;
+    std::vector<std::uint32_t> scratchU32_;
+    std::vector<std::uint64_t> scratchU64_;
+};
+
+}  // namespace fluid

@@ -1,0 +1,16 @@
+// Viscosity impulses of Clavet et al. 2005 §5.3 (Algorithm 5).
+#pragma once
+#include <vector>
+#include "cell_buffer.h"
+#include "pass_context.h"
+namespace fluid {
+
+/// Scratch of the viscosity pass.
+struct ViscosityScratch {
+    CellBuffer cell;
+    std::vector<float> vx, vy, sigma, beta, mass;
+};
+
+/// Applies pairwise radial viscosity impulses to velocities, then re-predicts x = xPrev + dt v.
+void applyViscosity(PassContext& ctx, ViscosityScratch& scratch);
+}

@@ -1,0 +1,149 @@
+// Double density relaxation, Clavet et al. 2005 §4, Algorithm 2. For each particle i:
+//   rho = sum (1-q)^2, rhoNear = sum (1-q)^3 over neighbours j (q = r_ij / h < 1),
+//   P = k (rho - rho0), PNear = kNear rhoNear,
+//   D = dt^2 (P (1-q) + PNear (1-q)^2) r_hat_ij, j moves by +D/2 and i by -D/2.
+// Processed cell by cell: a cell's 3x3 candidates are copied into a packed buffer (CellBuffer), its
+// particles relax in order against the buffer, and the buffer is written back; since nothing else
+// touches those particles meanwhile this is exactly the paper's sequential Gauss-Seidel sweep.
+// Deviations from the paper: (1) between particles of different mass the displacement is split in
+// inverse proportion to mass (momentum is conserved; equal masses give the paper's halves);
+// (2) coincident particles (r ~ 0, no direction) are pushed apart along a direction fixed by their
+// handles, so that two particles spawned on the same spot separate deterministically.
+#include "relax_double_density.h"
+
+#include <cmath>
+
+#include "material_table.h"
+#include "particle_store.h"
+
+namespace fluid {
+namespace {
+
+// Below this distance (in h) a pair has no usable direction.
+constexpr float kCoincident = 1e-5f;
+
+// max(a, b) written as a select: std::fmax's NaN rules keep GCC from vectorising the pair loops.
+inline float maxOf(float a, float b) { return a > b ? a : b; }
+
+// Direction for a coincident pair, fixed by the two handle slots (antisymmetric in a, b).
+Vec2 coincidentDirection(std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
+    const double turn = std::fmod(lo * 0.6180339887 + hi * 0.4142135623, 1.0) * 6.283185307179586;
+    const float s = a < b ? 1.0f : -1.0f;
+    return Vec2{s * static_cast<float>(std::cos(turn)), s * static_cast<float>(std::sin(turn))};
+}
+
+// Density sums of one particle against the buffer (its own slot contributes (1-0)^2 = 1 and
+// (1-0)^3 = 1, removed afterwards so the loop needs no branch). Counts near-coincident candidates.
+inline void densitySums(const CellBuffer& b, int n, float xi, float yi, float inverseH, float& rho,
+                        float& rhoNear, int& coincident) {
+    float d = 0.0f, dn = 0.0f;
+    float close = 0.0f;  // float, so the loop has one vector type
+    const float* __restrict bx = b.x.data();
+    const float* __restrict by = b.y.data();
+    for (int c = 0; c < n; ++c) {
+        const float dx = bx[c] - xi, dy = by[c] - yi;
+        const float r = std::sqrt(dx * dx + dy * dy);
+        const float u = maxOf(1.0f - r * inverseH, 0.0f);
+        const float u2 = u * u;
+        d += u2;
+        dn += u2 * u;
+        close += (r * inverseH < kCoincident) ? 1.0f : 0.0f;
+    }
+    rho = d - 1.0f;
+    rhoNear = dn - 1.0f;
+    coincident = static_cast<int>(close) - 1;
+}
+
+template <bool kUniformMass>
+void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
+    CellBuffer& b = s.cell;
+    ParticleStore& p = ctx.particles;
+    const MaterialTable& mt = ctx.materials;
+    const int self0 = b.gather(ctx.grid, run, p.position.data());
+    const int n = static_cast<int>(b.index.size());
+    if (!kUniformMass) {
+        s.mass.resize(static_cast<std::size_t>(n));
+        for (int c = 0; c < n; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
+    }
+    const float h = ctx.radius, inverseH = 1.0f / h, dt2 = ctx.dt * ctx.dt;
+    float* __restrict bx = b.x.data();
+    float* __restrict by = b.y.data();
+    for (int a = run.begin; a < run.end; ++a) {
+        const int ci = self0 + (a - run.begin);
+        const float xi = bx[ci], yi = by[ci];
+        float rho, rhoNear;
+        int coincident;
+        densitySums(b, n, xi, yi, inverseH, rho, rhoNear, coincident);
+        const MaterialId m = p.material[a];
+        const float pressure = mt.stiffness[m] * (rho - mt.pressureRest[m]);
+        const float nearPressure = mt.nearStiffness[m] * rhoNear;
+        const float massI = kUniformMass ? 0.0f : mt.mass[m];
+        float sx = 0.0f, sy = 0.0f;
+        for (int c = 0; c < n; ++c) {
+            const float dx = bx[c] - xi, dy = by[c] - yi;
+            const float r = std::sqrt(dx * dx + dy * dy);
+            const float u = maxOf(1.0f - r * inverseH, 0.0f);
+            // D / r, so that D r_hat = (D / r) (dx, dy); the self slot has dx = dy = 0.
+            const float perLength = dt2 * (pressure * u + nearPressure * u * u) / maxOf(r, kCoincident * h);
+            const float shareJ = kUniformMass ? 0.5f : massI / (massI + s.mass[c]);
+            const float ddx = perLength * dx, ddy = perLength * dy;
+            bx[c] += shareJ * ddx;
+            by[c] += shareJ * ddy;
+            sx -= (1.0f - shareJ) * ddx;
+            sy -= (1.0f - shareJ) * ddy;
+        }
+        bx[ci] += sx;
+        by[ci] += sy;
+        if (coincident > 0) {
+            // Rare: separate each coincident pair by a fixed fraction of the spacing.
+            const float push = 0.05f * ctx.spacing;
+            for (int c = 0; c < n; ++c) {
+                if (c == ci) continue;
+                const float dx = bx[c] - bx[ci], dy = by[c] - by[ci];
+                if (std::sqrt(dx * dx + dy * dy) >= kCoincident * h) continue;
+                const Vec2 dir = coincidentDirection(p.slot[a], p.slot[b.index[c]]);
+                bx[c] += push * dir.x;
+                by[c] += push * dir.y;
+                bx[ci] -= push * dir.x;
+                by[ci] -= push * dir.y;
+            }
+        }
+    }
+    b.scatter(p.position.data());
+}
+
+}  // namespace
+
+void relaxDoubleDensity(PassContext& ctx, RelaxationScratch& scratch) {
+    const bool uniform = ctx.materials.uniformMass();
+    for (const CellRun& run : ctx.grid.runs()) {
+        if (uniform) relaxCell<true>(ctx, scratch, run);
+        else relaxCell<false>(ctx, scratch, run);
+    }
+}
+
+void measureDensities(const Vec2* positions, int n, float radius, std::vector<float>& density,
+                      std::vector<float>& nearDensity) {
+    NeighborGrid grid;
+    grid.build(positions, n, radius);
+    std::vector<Vec2> sorted(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) sorted[i] = positions[grid.order()[i]];
+    density.assign(static_cast<std::size_t>(n), 0.0f);
+    nearDensity.assign(static_cast<std::size_t>(n), 0.0f);
+    CellBuffer cell;
+    const float inverseH = 1.0f / radius;
+    for (const CellRun& run : grid.runs()) {
+        const int self0 = cell.gather(grid, run, sorted.data());
+        const int count = static_cast<int>(cell.index.size());
+        for (int a = run.begin; a < run.end; ++a) {
+            const int ci = self0 + (a - run.begin);
+            const int original = grid.order()[a];
+            int coincident;
+            densitySums(cell, count, cell.x[ci], cell.y[ci], inverseH, density[original], nearDensity[original],
+                        coincident);
+        }
+    }
+}
+
+}  // namespace fluid

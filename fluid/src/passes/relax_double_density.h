@@ -1,0 +1,21 @@
+// Double density relaxation of Clavet et al. 2005 §4 (Algorithm 2).
+#pragma once
+#include <vector>
+#include "cell_buffer.h"
+#include "pass_context.h"
+namespace fluid {
+
+/// Scratch of the relaxation pass.
+struct RelaxationScratch {
+    CellBuffer cell;
+    std::vector<float> mass;  ///< candidate masses (only when materials differ in mass)
+};
+
+/// One Gauss-Seidel sweep of double density relaxation over all particles, in grid-cell order.
+void relaxDoubleDensity(PassContext& ctx, RelaxationScratch& scratch);
+
+/// Clavet's density and near-density of n particles at the given positions, with a neighbour search
+/// of its own (allocates: for measurements and queries, not for the step loop).
+void measureDensities(const Vec2* positions, int n, float radius, std::vector<float>& density,
+                      std::vector<float>& nearDensity);
+}

@@ -1,0 +1,32 @@
+// Velocity pass of Clavet et al. 2005, Algorithm 1: velocities from positions, with a speed cap and a
+// non-finite check so that a blow-up is reported instead of spreading.
+// Deviation from the paper: the speed cap (|v| <= h / dt) is ours.
+#include "update_velocities.h"
+
+#include <cmath>
+
+#include "particle_store.h"
+
+namespace fluid {
+
+int updateVelocities(PassContext& ctx, std::vector<std::uint8_t>& nonFinite) {
+    ParticleStore& p = ctx.particles;
+    const std::size_t n = p.position.size();
+    const float inverseDt = 1.0f / ctx.dt;
+    const float maxSpeed = ctx.radius * inverseDt;
+    int bad = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec2 v = inverseDt * (p.position[i] - p.previous[i]);
+        const float speed2 = dot(v, v);
+        if (speed2 > maxSpeed * maxSpeed) v = (maxSpeed / std::sqrt(speed2)) * v;
+        p.velocity[i] = v;
+        if (!isFinite(v) || !isFinite(p.position[i])) {
+            if (bad == 0) nonFinite.assign(n, 0);
+            nonFinite[i] = 1;
+            ++bad;
+        }
+    }
+    return bad;
+}
+
+}  // namespace fluid

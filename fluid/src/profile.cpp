@@ -1,0 +1,21 @@
+// Names of the solver passes, for profiles and reports.
+#include "fluid/profile.h"
+
+namespace fluid {
+
+const char* passName(Pass pass) {
+    switch (pass) {
+        case Pass::emit: return "emit";
+        case Pass::gravity: return "gravity";
+        case Pass::predict: return "predict";
+        case Pass::grid: return "grid";
+        case Pass::viscosity: return "viscosity";
+        case Pass::relaxation: return "relaxation";
+        case Pass::container: return "container";
+        case Pass::velocity: return "velocity";
+        case Pass::count: break;
+    }
+    return "?";
+}
+
+}  // namespace fluid

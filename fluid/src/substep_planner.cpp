@@ -1,0 +1,75 @@
+// Substep count and per-step stiffness from the fluid's speed and depth; see substep_planner.h.
+#include "substep_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "material_table.h"
+#include "particle_store.h"
+
+namespace fluid {
+namespace {
+// Least gravity automatic stiffness assumes, so that a zero- or low-gravity fluid is as stiff as the
+// same fluid on Earth rather than arbitrarily soft (its splashes still compress it) [m/s^2].
+constexpr float kReferenceGravity = 9.81f;
+// Shallowest column the automatic stiffness assumes, in interaction radii: thin films and splashes
+// still need enough stiffness to keep their particles apart.
+constexpr float kMinDepthInRadii = 4.0f;
+}  // namespace
+
+float SubstepPlanner::measureDepth(const ParticleStore& particles, Vec2 down, float spacing, float radius) {
+    (void)radius;
+    const int n = particles.size();
+    std::size_t binCount = 1024;
+    while (binCount < static_cast<std::size_t>(n) / 8) binCount <<= 1;
+    bins_.assign(binCount, 0);
+    const Vec2 across{-down.y, down.x};
+    const float inverseWidth = 1.0f / spacing;
+    for (int i = 0; i < n; ++i) {
+        const float c = std::floor(dot(particles.position[static_cast<std::size_t>(i)], across) * inverseWidth);
+        ++bins_[static_cast<std::size_t>(static_cast<std::int64_t>(c)) & (binCount - 1)];
+    }
+    // Fullest window of kWindow bins: one bin per lattice column, averaged so a disordered fluid's
+    // column-to-column scatter does not read as depth.
+    constexpr std::size_t kWindow = 5;
+    std::uint32_t window = 0, fullest = 0;
+    for (std::size_t b = 0; b < binCount + kWindow; ++b) {
+        window += bins_[b & (binCount - 1)];
+        if (b >= kWindow) window -= bins_[(b - kWindow) & (binCount - 1)];
+        fullest = std::max(fullest, window);
+    }
+    return static_cast<float>(fullest) * spacing / static_cast<float>(kWindow);
+}
+
+SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& particles,
+                                 const MaterialTable& materials, Vec2 gravity, float spacing, float radius,
+                                 float compressionC, float frameDt) {
+    SubstepPlan p;
+    const float g = length(gravity);
+    const Vec2 down = g > 1e-6f ? (1.0f / g) * gravity : Vec2{0.0f, -1.0f};
+    p.depth = measureDepth(particles, down, spacing, radius);
+
+    const float gEffective = std::max(g, kReferenceGravity);
+    const float depthForStiffness = std::max(p.depth, kMinDepthInRadii * radius);
+    p.autoStiffness = compressionC * gEffective * depthForStiffness /
+                      (static_cast<float>(solver.relaxationIterations) * solver.targetDensityError * radius);
+
+    if (solver.substeps > 0) {
+        p.substeps = solver.substeps;
+    } else {
+        float maxSpeed = 0.0f;
+        for (const Vec2& v : particles.velocity) maxSpeed = std::max(maxSpeed, dot(v, v));
+        maxSpeed = std::sqrt(maxSpeed);
+        const double bySpeed = std::ceil(double(maxSpeed) * frameDt / (solver.maxMoveFraction * radius));
+        const float requested = materials.largestRequestedStiffness(p.autoStiffness);
+        const double byStiffness =
+            requested > 0.0f ? std::ceil(frameDt / std::sqrt(solver.stabilityLimit * radius / requested)) : 1.0;
+        const double wanted = std::max({1.0, bySpeed, byStiffness});
+        p.substeps = static_cast<int>(std::min(wanted, double(solver.maxSubsteps)));
+    }
+    p.dt = frameDt / static_cast<float>(p.substeps);
+    p.maxStiffness = solver.stabilityLimit * radius / (p.dt * p.dt);
+    return p;
+}
+
+}  // namespace fluid

@@ -1,0 +1,362 @@
+// World: the public API, validation on entry, and step(): the substep pipeline of Clavet et al. 2005,
+// Algorithm 1, run as a table of passes, each skipped when the scene lacks what it needs.
+//
+//   step(dt): plan substeps (speed and stiffness limits) ->
+//     for each substep: emit -> gravity -> predict -> grid (sort, reorder) -> viscosity
+//                       -> relaxation x R -> container -> velocity
+#include "fluid/world.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "passes/apply_gravity.h"
+#include "passes/collide_container.h"
+#include "passes/pass_context.h"
+#include "passes/predict_positions.h"
+#include "passes/update_velocities.h"
+#include "lattice_fill.h"
+#include "world_impl.h"
+#include "world_validation.h"
+
+namespace fluid {
+namespace {
+
+// Features a scene may lack; a pass runs only when all the features it requires are present.
+enum Feature : unsigned {
+    kNone = 0,
+    kHasNozzles = 1u << 0,
+    kHasGravity = 1u << 1,
+    kHasViscosity = 1u << 2,
+    kHasContainer = 1u << 3,
+};
+
+struct PassEntry {
+    Pass pass;
+    unsigned requires;
+    void (*run)(World::Impl&, PassContext&);
+};
+
+void runEmit(World::Impl& w, PassContext& ctx) {
+    for (Nozzle& n : w.nozzles) {
+        const std::uint32_t color = w.materials.def(n.def.material).color;
+        n.emit(w.particles, w.spacing, color, w.time, ctx.dt);
+    }
+}
+void runGravity(World::Impl&, PassContext& ctx) { applyGravity(ctx); }
+void runPredict(World::Impl&, PassContext& ctx) { predictPositions(ctx); }
+void runGrid(World::Impl& w, PassContext&) {
+    w.grid.build(w.particles.position.data(), w.particles.size(), w.radius);
+    w.particles.permute(w.grid.order());
+}
+void runViscosity(World::Impl& w, PassContext& ctx) { applyViscosity(ctx, w.viscosityScratch); }
+void runRelaxation(World::Impl& w, PassContext& ctx) {
+    for (int k = 0; k < w.def.solver.relaxationIterations; ++k) relaxDoubleDensity(ctx, w.relaxationScratch);
+}
+void runContainer(World::Impl&, PassContext& ctx) { collideContainer(ctx); }
+void runVelocity(World::Impl& w, PassContext& ctx) {
+    if (updateVelocities(ctx, w.nonFinite) > 0) w.particles.removeMarked(w.nonFinite);
+}
+
+// Algorithm 1 of Clavet et al. 2005, in order (springs and bodies join in later modules).
+constexpr PassEntry kPipeline[] = {
+    {Pass::emit, kHasNozzles, runEmit},
+    {Pass::gravity, kHasGravity, runGravity},
+    {Pass::predict, kNone, runPredict},
+    {Pass::grid, kNone, runGrid},
+    {Pass::viscosity, kHasViscosity, runViscosity},
+    {Pass::relaxation, kNone, runRelaxation},
+    {Pass::container, kHasContainer, runContainer},
+    {Pass::velocity, kNone, runVelocity},
+};
+
+unsigned sceneFeatures(const World::Impl& w) {
+    unsigned f = kNone;
+    for (const Nozzle& n : w.nozzles)
+        if (n.alive) f |= kHasNozzles;
+    if (w.def.gravity.x != 0.0f || w.def.gravity.y != 0.0f) f |= kHasGravity;
+    if (w.materials.anyViscous()) f |= kHasViscosity;
+    if (w.def.container.enabled) f |= kHasContainer;
+    return f;
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+World::~World() = default;
+
+Result<std::unique_ptr<World>> World::create(const WorldDef& def) {
+    Result<std::unique_ptr<World>> r;
+    r.status = validateWorldDef(def);
+    if (!r.status) return r;
+    auto impl = std::make_unique<Impl>();
+    impl->def = def;
+    impl->spacing = def.particleSpacing;
+    impl->radius = def.interactionRadius > 0.0f ? def.interactionRadius : kDefaultRadiusFactor * def.particleSpacing;
+    impl->lattice = computeLatticeSums(impl->radius / impl->spacing);
+    impl->compressionC = compressionConstant(impl->lattice);
+    r.value.reset(new World(std::move(impl)));
+    return r;
+}
+
+Result<MaterialId> World::createMaterial(const MaterialDef& def) {
+    Result<MaterialId> r;
+    r.status = validateMaterialDef(def);
+    if (!r.status) return r;
+    if (impl_->materials.size() >= 65535) {
+        r.status = Status::error("createMaterial: a world holds at most 65535 materials");
+        return r;
+    }
+    const float rest = def.restDensity > 0.0f ? def.restDensity : impl_->lattice.density;
+    const float rho0 = rest + nearPressureOffset(impl_->lattice, def.nearStiffnessRatio);
+    r.value = static_cast<MaterialId>(impl_->materials.size());
+    impl_->materials.add(def, impl_->spacing, rest, rho0);
+    return r;
+}
+
+int World::materialCount() const { return impl_->materials.size(); }
+const MaterialDef& World::material(MaterialId id) const { return impl_->materials.def(id); }
+float World::restDensity(MaterialId id) const { return impl_->materials.restDensity[id]; }
+float World::pressureRestDensity(MaterialId id) const { return impl_->materials.pressureRest[id]; }
+float World::particleMass(MaterialId id) const { return impl_->materials.mass[id]; }
+
+Result<ParticleId> World::createParticle(const ParticleDef& def) {
+    Result<ParticleId> r;
+    r.status = validateParticleDef(def, materialCount());
+    if (!r.status) return r;
+    const std::uint32_t color = def.color != 0 ? def.color : impl_->materials.def(def.material).color;
+    r.value = impl_->particles.add(def.position, def.velocity, def.material, color, def.userData);
+    return r;
+}
+
+namespace {
+
+Result<int> addSites(World::Impl& w, const std::vector<Vec2>& sites, const FillDef& def, const char* call) {
+    Result<int> r;
+    if (sites.empty()) {
+        r.status = Status::error(std::string(call) + ": the shape holds no lattice site at spacing " +
+                                 std::to_string(w.spacing) + " m");
+        return r;
+    }
+    const std::uint32_t color = def.color != 0 ? def.color : w.materials.def(def.material).color;
+    for (const Vec2& p : sites) w.particles.add(p, def.velocity, def.material, color, 0);
+    r.value = static_cast<int>(sites.size());
+    return r;
+}
+
+bool finiteBox(const Aabb& b) { return isFinite(b.lower) && isFinite(b.upper); }
+
+}  // namespace
+
+Result<int> World::fillBox(const Aabb& box, const FillDef& def) {
+    Result<int> r;
+    r.status = validateFillDef(def, materialCount());
+    if (r.status && (!finiteBox(box) || !(box.upper.x > box.lower.x) || !(box.upper.y > box.lower.y)))
+        r.status = Status::error("fillBox: box must be finite with upper > lower");
+    if (!r.status) return r;
+    impl_->fillSites.clear();
+    latticeInBox(box, impl_->spacing, impl_->fillSites);
+    return addSites(*impl_, impl_->fillSites, def, "fillBox");
+}
+
+Result<int> World::fillCircle(Vec2 center, float radius, const FillDef& def) {
+    Result<int> r;
+    r.status = validateFillDef(def, materialCount());
+    if (r.status && (!isFinite(center) || !std::isfinite(radius) || !(radius > 0.0f)))
+        r.status = Status::error("fillCircle: center must be finite and radius > 0 (got " + std::to_string(radius) + ")");
+    if (!r.status) return r;
+    impl_->fillSites.clear();
+    latticeInCircle(center, radius, impl_->spacing, impl_->fillSites);
+    return addSites(*impl_, impl_->fillSites, def, "fillCircle");
+}
+
+Result<int> World::fillPolygon(const Vec2* vertices, int vertexCount, const FillDef& def) {
+    Result<int> r;
+    r.status = validateFillDef(def, materialCount());
+    if (r.status && (vertices == nullptr || vertexCount < 3))
+        r.status = Status::error("fillPolygon: needs at least 3 vertices (got " + std::to_string(vertexCount) + ")");
+    if (r.status) {
+        for (int k = 0; k < vertexCount; ++k)
+            if (!isFinite(vertices[k])) r.status = Status::error("fillPolygon: vertex " + std::to_string(k) + " is not finite");
+    }
+    if (r.status) {
+        // Convex: every turn has the same sign, and the area is not zero.
+        int positive = 0, negative = 0;
+        for (int k = 0; k < vertexCount; ++k) {
+            const Vec2 a = vertices[k], b = vertices[(k + 1) % vertexCount], c = vertices[(k + 2) % vertexCount];
+            const float turn = cross(b - a, c - b);
+            positive += turn > 0.0f;
+            negative += turn < 0.0f;
+        }
+        if ((positive > 0 && negative > 0) || (positive == 0 && negative == 0))
+            r.status = Status::error("fillPolygon: vertices must form a convex polygon with nonzero area");
+    }
+    if (!r.status) return r;
+    impl_->fillSites.clear();
+    latticeInConvexPolygon(vertices, vertexCount, impl_->spacing, impl_->fillSites);
+    return addSites(*impl_, impl_->fillSites, def, "fillPolygon");
+}
+
+Status World::destroyParticle(ParticleId id) {
+    const int index = impl_->particles.indexOf(id);
+    if (index < 0) return Status::error("destroyParticle: the particle does not exist (destroyed already?)");
+    std::vector<std::uint8_t> remove(static_cast<std::size_t>(particleCount()), 0);
+    remove[static_cast<std::size_t>(index)] = 1;
+    impl_->particles.removeMarked(remove);
+    return Status::ok();
+}
+
+int World::destroyParticlesInBox(const Aabb& box) {
+    const ParticleStore& p = impl_->particles;
+    std::vector<std::uint8_t> remove(p.position.size(), 0);
+    int count = 0;
+    for (std::size_t i = 0; i < p.position.size(); ++i) {
+        const Vec2 x = p.position[i];
+        if (x.x >= box.lower.x && x.x <= box.upper.x && x.y >= box.lower.y && x.y <= box.upper.y) {
+            remove[i] = 1;
+            ++count;
+        }
+    }
+    if (count > 0) impl_->particles.removeMarked(remove);
+    return count;
+}
+
+Result<NozzleId> World::createNozzle(const NozzleDef& def) {
+    Result<NozzleId> r;
+    r.status = validateNozzleDef(def, materialCount(), impl_->spacing);
+    if (!r.status) return r;
+    Nozzle n;
+    n.def = def;
+    impl_->nozzles.push_back(n);
+    r.value = static_cast<NozzleId>(impl_->nozzles.size() - 1);
+    return r;
+}
+
+Status World::destroyNozzle(NozzleId id) {
+    if (id < 0 || id >= static_cast<int>(impl_->nozzles.size()) || !impl_->nozzles[id].alive)
+        return Status::error("destroyNozzle: no such nozzle (" + std::to_string(id) + ")");
+    impl_->nozzles[id].alive = false;
+    return Status::ok();
+}
+
+Status World::step(float dt) {
+    Status s = validateFrameDt(dt);
+    if (!s) return s;
+    Impl& w = *impl_;
+    const auto stepStart = std::chrono::steady_clock::now();
+    StepProfile& prof = w.profile;
+    prof = StepProfile{};
+    if (materialCount() == 0) {
+        prof.totalMilliseconds = millisecondsSince(stepStart);
+        return Status::ok();
+    }
+
+    const SubstepPlan plan = w.planner.plan(w.def.solver, w.particles, w.materials, w.def.gravity, w.spacing,
+                                            w.radius, w.compressionC, dt);
+    prof.stiffnessCapped = w.materials.setStepStiffness(plan.autoStiffness, plan.maxStiffness);
+    prof.substeps = plan.substeps;
+    prof.substepDt = plan.dt;
+    prof.fluidDepth = plan.depth;
+    for (float k : w.materials.stiffness) prof.maxStiffness = std::max(prof.maxStiffness, k);
+
+    const unsigned features = sceneFeatures(w);
+    int dropped = 0;
+    for (int sub = 0; sub < plan.substeps; ++sub) {
+        PassContext ctx{w.particles, w.grid, w.materials, w.def, plan.dt, w.radius, w.spacing};
+        for (const PassEntry& e : kPipeline) {
+            if ((e.requires & features) != e.requires) continue;
+            const int before = w.particles.size();
+            const auto t0 = std::chrono::steady_clock::now();
+            e.run(w, ctx);
+            PassProfile& pp = prof[e.pass];
+            pp.milliseconds += millisecondsSince(t0);
+            ++pp.runs;
+            if (e.pass == Pass::velocity) dropped += before - w.particles.size();
+        }
+        w.time += plan.dt;
+    }
+    for (const PassProfile& pp : prof.passes) prof.passesRun += pp.runs > 0;
+    prof.totalMilliseconds = millisecondsSince(stepStart);
+    if (dropped > 0)
+        return Status::error("step: " + std::to_string(dropped) +
+                             " particles became non-finite (numerical blow-up) and were removed");
+    return Status::ok();
+}
+
+int World::particleCount() const { return impl_->particles.size(); }
+const Vec2* World::positions() const { return impl_->particles.position.data(); }
+const Vec2* World::velocities() const { return impl_->particles.velocity.data(); }
+const MaterialId* World::materials() const { return impl_->particles.material.data(); }
+const std::uint32_t* World::colors() const { return impl_->particles.color.data(); }
+const std::uint64_t* World::userData() const { return impl_->particles.userData.data(); }
+int World::indexOf(ParticleId id) const { return impl_->particles.indexOf(id); }
+ParticleId World::idAt(int index) const { return impl_->particles.idAt(index); }
+
+Status World::setVelocity(int index, Vec2 velocity) {
+    if (index < 0 || index >= particleCount())
+        return Status::error("setVelocity: index " + std::to_string(index) + " out of range");
+    if (!isFinite(velocity)) return Status::error("setVelocity: velocity must be finite");
+    impl_->particles.velocity[static_cast<std::size_t>(index)] = velocity;
+    return Status::ok();
+}
+
+void World::computeDensities(std::vector<float>& out) const {
+    std::vector<float> nearDensity;
+    measureDensities(positions(), particleCount(), impl_->radius, out, nearDensity);
+}
+
+void World::computePressures(std::vector<float>& out) const {
+    std::vector<float> density, nearDensity;
+    measureDensities(positions(), particleCount(), impl_->radius, density, nearDensity);
+    const MaterialTable& mt = impl_->materials;
+    out.resize(density.size());
+    for (std::size_t i = 0; i < density.size(); ++i) {
+        const MaterialId m = impl_->particles.material[i];
+        out[i] = mt.stiffness[m] * (density[i] - mt.pressureRest[m]) + mt.nearStiffness[m] * nearDensity[i];
+    }
+}
+
+const StepProfile& World::profile() const { return impl_->profile; }
+double World::time() const { return impl_->time; }
+const WorldDef& World::def() const { return impl_->def; }
+float World::spacing() const { return impl_->spacing; }
+float World::interactionRadius() const { return impl_->radius; }
+
+Aabb World::bounds() const {
+    const ParticleStore& p = impl_->particles;
+    if (p.position.empty()) return Aabb{};
+    Aabb b{p.position[0], p.position[0]};
+    for (const Vec2& x : p.position) {
+        b.lower = Vec2{std::min(b.lower.x, x.x), std::min(b.lower.y, x.y)};
+        b.upper = Vec2{std::max(b.upper.x, x.x), std::max(b.upper.y, x.y)};
+    }
+    return b;
+}
+
+Vec2d World::origin() const { return impl_->def.origin; }
+
+void World::shiftOrigin(Vec2 newOrigin) {
+    Impl& w = *impl_;
+    for (Vec2& x : w.particles.position) x = x - newOrigin;
+    for (Vec2& x : w.particles.previous) x = x - newOrigin;
+    w.def.container.box.lower = w.def.container.box.lower - newOrigin;
+    w.def.container.box.upper = w.def.container.box.upper - newOrigin;
+    for (Nozzle& n : w.nozzles) n.def.position = n.def.position - newOrigin;
+    w.def.origin.x += newOrigin.x;
+    w.def.origin.y += newOrigin.y;
+}
+
+Vec2 World::toLocal(Vec2d global) const {
+    return Vec2{static_cast<float>(global.x - impl_->def.origin.x), static_cast<float>(global.y - impl_->def.origin.y)};
+}
+
+Vec2d World::toGlobal(Vec2 local) const {
+    return Vec2d{impl_->def.origin.x + local.x, impl_->def.origin.y + local.y};
+}
+
+}  // namespace fluid

@@ -1,0 +1,40 @@
+// Internal state of a World: its def, materials, particle columns, grid, nozzles, each pass's
+// scratch, and the profile. Shared by the world's source files and, later, the coupling library.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "fluid/world.h"
+#include "material_table.h"
+#include "neighbor_grid.h"
+#include "nozzle.h"
+#include "particle_store.h"
+#include "passes/apply_viscosity.h"
+#include "passes/relax_double_density.h"
+#include "substep_planner.h"
+
+namespace fluid {
+
+struct World::Impl {
+    WorldDef def;
+    float spacing = 0.0f;
+    float radius = 0.0f;
+    LatticeSums lattice;
+    float compressionC = 0.0f;
+    MaterialTable materials;
+    ParticleStore particles;
+    NeighborGrid grid;
+    std::vector<Nozzle> nozzles;
+    SubstepPlanner planner;
+    StepProfile profile;
+    double time = 0.0;
+
+    // Scratch, one per pass that needs it.
+    ViscosityScratch viscosityScratch;
+    RelaxationScratch relaxationScratch;
+    std::vector<std::uint8_t> nonFinite;  // velocity pass: particles to drop
+    std::vector<Vec2> fillSites;          // creation calls: lattice sites
+};
+
+}  // namespace fluid

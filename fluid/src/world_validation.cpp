@@ -1,0 +1,148 @@
+// Validation of defs; every message names the offending field and its value.
+#include "world_validation.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace fluid {
+namespace {
+
+std::string describe(double value) {
+    std::ostringstream s;
+    s << value;
+    return s.str();
+}
+
+// Collects the first failing check; the chain reads like a list of rules.
+class Checker {
+public:
+    Checker& finite(const char* field, double v) {
+        if (ok_ && !std::isfinite(v)) fail(std::string(field) + " must be finite (got " + describe(v) + ")");
+        return *this;
+    }
+    Checker& positive(const char* field, double v) {
+        finite(field, v);
+        if (ok_ && !(v > 0)) fail(std::string(field) + " must be > 0 (got " + describe(v) + ")");
+        return *this;
+    }
+    Checker& nonNegative(const char* field, double v) {
+        finite(field, v);
+        if (ok_ && !(v >= 0)) fail(std::string(field) + " must be >= 0 (got " + describe(v) + ")");
+        return *this;
+    }
+    Checker& atLeast(const char* field, double v, double least) {
+        finite(field, v);
+        if (ok_ && !(v >= least))
+            fail(std::string(field) + " must be >= " + describe(least) + " (got " + describe(v) + ")");
+        return *this;
+    }
+    Checker& below(const char* field, double v, double bound) {
+        finite(field, v);
+        if (ok_ && !(v < bound))
+            fail(std::string(field) + " must be < " + describe(bound) + " (got " + describe(v) + ")");
+        return *this;
+    }
+    Checker& rule(bool holds, const std::string& message) {
+        if (ok_ && !holds) fail(message);
+        return *this;
+    }
+    Status status() const { return ok_ ? Status::ok() : Status::error(message_); }
+
+private:
+    void fail(std::string m) {
+        ok_ = false;
+        message_ = std::move(m);
+    }
+    bool ok_ = true;
+    std::string message_;
+};
+
+Checker& material(Checker& c, const char* field, int id, int count) {
+    return c.rule(id >= 0 && id < count, std::string(field) + " must name an existing material (got " +
+                                             std::to_string(id) + ", materials: " + std::to_string(count) + ")");
+}
+
+}  // namespace
+
+Status validateWorldDef(const WorldDef& d) {
+    Checker c;
+    c.positive("WorldDef.particleSpacing", d.particleSpacing)
+        .nonNegative("WorldDef.interactionRadius", d.interactionRadius)
+        .rule(d.interactionRadius == 0.0f || d.interactionRadius >= d.particleSpacing,
+              "WorldDef.interactionRadius must be 0 (automatic) or at least particleSpacing (got " +
+                  describe(d.interactionRadius) + ")")
+        .finite("WorldDef.gravity.x", d.gravity.x)
+        .finite("WorldDef.gravity.y", d.gravity.y)
+        .finite("WorldDef.origin.x", d.origin.x)
+        .finite("WorldDef.origin.y", d.origin.y)
+        .atLeast("WorldDef.solver.substeps", d.solver.substeps, 0)
+        .atLeast("WorldDef.solver.maxSubsteps", d.solver.maxSubsteps, 1)
+        .atLeast("WorldDef.solver.relaxationIterations", d.solver.relaxationIterations, 1)
+        .positive("WorldDef.solver.targetDensityError", d.solver.targetDensityError)
+        .positive("WorldDef.solver.stabilityLimit", d.solver.stabilityLimit)
+        .positive("WorldDef.solver.maxMoveFraction", d.solver.maxMoveFraction);
+    if (d.container.enabled) {
+        const Aabb& b = d.container.box;
+        c.finite("WorldDef.container.box.lower.x", b.lower.x)
+            .finite("WorldDef.container.box.lower.y", b.lower.y)
+            .finite("WorldDef.container.box.upper.x", b.upper.x)
+            .finite("WorldDef.container.box.upper.y", b.upper.y)
+            .rule(b.upper.x - b.lower.x > d.particleSpacing && b.upper.y - b.lower.y > d.particleSpacing,
+                  "WorldDef.container.box must be wider and taller than one particleSpacing")
+            .nonNegative("WorldDef.container.friction", d.container.friction);
+    }
+    return c.status();
+}
+
+Status validateMaterialDef(const MaterialDef& d) {
+    Checker c;
+    c.positive("MaterialDef.density", d.density)
+        .nonNegative("MaterialDef.stiffness", d.stiffness)
+        .nonNegative("MaterialDef.nearStiffnessRatio", d.nearStiffnessRatio)
+        .nonNegative("MaterialDef.restDensity", d.restDensity)
+        .nonNegative("MaterialDef.viscositySigma", d.viscositySigma)
+        .nonNegative("MaterialDef.viscosityBeta", d.viscosityBeta)
+        .nonNegative("MaterialDef.friction", d.friction);
+    return c.status();
+}
+
+Status validateParticleDef(const ParticleDef& d, int materialCount) {
+    Checker c;
+    c.finite("ParticleDef.position.x", d.position.x)
+        .finite("ParticleDef.position.y", d.position.y)
+        .finite("ParticleDef.velocity.x", d.velocity.x)
+        .finite("ParticleDef.velocity.y", d.velocity.y);
+    material(c, "ParticleDef.material", d.material, materialCount);
+    return c.status();
+}
+
+Status validateFillDef(const FillDef& d, int materialCount) {
+    Checker c;
+    c.finite("FillDef.velocity.x", d.velocity.x).finite("FillDef.velocity.y", d.velocity.y);
+    material(c, "FillDef.material", d.material, materialCount);
+    return c.status();
+}
+
+Status validateNozzleDef(const NozzleDef& d, int materialCount, float spacing) {
+    Checker c;
+    c.finite("NozzleDef.position.x", d.position.x)
+        .finite("NozzleDef.position.y", d.position.y)
+        .finite("NozzleDef.velocity.x", d.velocity.x)
+        .finite("NozzleDef.velocity.y", d.velocity.y)
+        .rule(length(d.velocity) > 0.0f, "NozzleDef.velocity must be nonzero")
+        .atLeast("NozzleDef.width", d.width, spacing)
+        .atLeast("NozzleDef.maxParticles", d.maxParticles, 0)
+        .finite("NozzleDef.startTime", d.startTime)
+        .rule(!std::isnan(d.stopTime) && d.stopTime >= d.startTime,
+              "NozzleDef.stopTime must be >= startTime (got " + describe(d.stopTime) + ")");
+    material(c, "NozzleDef.material", d.material, materialCount);
+    return c.status();
+}
+
+Status validateFrameDt(float dt) {
+    Checker c;
+    c.positive("step dt", dt);
+    return c.status();
+}
+
+}  // namespace fluid

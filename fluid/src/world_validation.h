@@ -1,0 +1,19 @@
+// Validation of every def the API accepts: a failed check names the field and the value it got.
+#pragma once
+
+#include "fluid/material_def.h"
+#include "fluid/status.h"
+#include "fluid/world.h"
+#include "fluid/world_def.h"
+
+namespace fluid {
+
+Status validateWorldDef(const WorldDef& def);
+Status validateMaterialDef(const MaterialDef& def);
+/// materialCount: materials that exist; spacing: the world's particle spacing [m].
+Status validateParticleDef(const ParticleDef& def, int materialCount);
+Status validateFillDef(const FillDef& def, int materialCount);
+Status validateNozzleDef(const NozzleDef& def, int materialCount, float spacing);
+Status validateFrameDt(float dt);
+
+}  // namespace fluid

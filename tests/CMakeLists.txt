@@ -1,0 +1,19 @@
+# Catch2 test suite: one executable per library folder, every TEST_CASE registered with ctest.
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+add_executable(fluid-tests
+  main.cpp
+  fluid/neighbor_grid_test.cpp
+  fluid/rest_density_test.cpp
+  fluid/momentum_test.cpp
+  fluid/settled_pool_test.cpp
+  fluid/pass_skipping_test.cpp
+  fluid/validation_test.cpp
+  fluid/origin_test.cpp
+  fluid/particles_test.cpp
+)
+target_link_libraries(fluid-tests PRIVATE fluid Catch2::Catch2)
+# Tests may reach the library's internals (grid, lattice sums) to check them against references.
+target_include_directories(fluid-tests PRIVATE ${PROJECT_SOURCE_DIR}/fluid/src ${CMAKE_CURRENT_SOURCE_DIR})
+catch_discover_tests(fluid-tests)

@@ -1,0 +1,77 @@
+// Rest-density calibration: a rest lattice's interior particle has the lattice kernel sum; the
+// target rho0 is that sum shifted by the near-pressure offset; and a fluid at rest in zero gravity
+// settles at the lattice density (the offset cancels near-pressure's expansion).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "material_table.h"
+#include "test_scenes.h"
+
+using namespace fluid;
+
+TEST_CASE("an interior particle of a rest lattice has the lattice kernel density", "[fluid][density]") {
+    WorldDef def;
+    def.particleSpacing = 0.02f;
+    def.gravity = Vec2{0.0f, 0.0f};
+    auto w = testing::makeWorld(def);
+    REQUIRE(w->fillBox(Aabb{{0.0f, 0.0f}, {0.4f, 0.4f}}, FillDef{}).value == 400);
+    std::vector<float> rho;
+    w->computeDensities(rho);
+    const LatticeSums sums = computeLatticeSums(kDefaultRadiusFactor);
+    // The particle nearest the centre is far more than h from the edges.
+    int centre = 0;
+    for (int i = 0; i < w->particleCount(); ++i) {
+        const Vec2 p = w->positions()[i];
+        const Vec2 c = w->positions()[centre];
+        if (std::hypot(p.x - 0.2f, p.y - 0.2f) < std::hypot(c.x - 0.2f, c.y - 0.2f)) centre = i;
+    }
+    CHECK(rho[static_cast<std::size_t>(centre)] == Approx(sums.density).epsilon(1e-4));
+    // 20 lattice neighbours within 2.5 spacings; the known sum for h = 2.5 s.
+    CHECK(sums.density == Approx(2.443681).epsilon(1e-5));
+}
+
+TEST_CASE("Clavet's rho0 is the rest density plus the near-pressure offset", "[fluid][density]") {
+    WorldDef def;
+    def.particleSpacing = 0.02f;
+    auto w = testing::makeWorld(def);
+    const LatticeSums s = computeLatticeSums(kDefaultRadiusFactor);
+    const float nr = MaterialDef{}.nearStiffnessRatio;
+    const float offset = nr * s.nearDensity * s.nearPressureMoment / s.pressureMoment;
+    CHECK(w->restDensity(0) == Approx(s.density).epsilon(1e-6));
+    CHECK(w->pressureRestDensity(0) == Approx(s.density + offset).epsilon(1e-6));
+    // A user-given rest density is kept as given, and gets the same offset.
+    MaterialDef custom;
+    custom.restDensity = 3.0f;
+    REQUIRE(w->createMaterial(custom).value == 1);
+    CHECK(w->restDensity(1) == 3.0f);
+    CHECK(w->pressureRestDensity(1) == Approx(3.0f + offset).epsilon(1e-6));
+}
+
+TEST_CASE("a zero-gravity blob settles at the lattice density", "[fluid][density]") {
+    WorldDef def;
+    def.particleSpacing = 0.02f;
+    def.gravity = Vec2{0.0f, 0.0f};
+    auto w = testing::makeWorld(def);
+    REQUIRE(w->fillCircle(Vec2{0.0f, 0.0f}, 0.4f, FillDef{}));
+    for (int k = 0; k < 240; ++k) REQUIRE(w->step(1.0f / 60.0f));
+    std::vector<float> rho;
+    w->computeDensities(rho);
+    const float lattice = computeLatticeSums(kDefaultRadiusFactor).density;
+    // Interior: well inside the blob (its radius shrinks or grows by at most a few percent).
+    double sum = 0.0;
+    int count = 0;
+    for (int i = 0; i < w->particleCount(); ++i) {
+        const Vec2 p = w->positions()[i];
+        if (std::hypot(p.x, p.y) < 0.4f - 3.0f * w->interactionRadius()) {
+            sum += rho[static_cast<std::size_t>(i)];
+            ++count;
+        }
+    }
+    REQUIRE(count > 300);
+    const double mean = sum / count;
+    INFO("mean interior density " << mean << ", lattice " << lattice);
+    // Without the offset the blob would expand until rho sat ~3.7% below the lattice value (nr = 0.2).
+    CHECK(std::fabs(mean / lattice - 1.0) < 0.006);
+}

@@ -1,0 +1,43 @@
+// Small worlds the tests build again and again: a settled pool, a zero-gravity cloud.
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "fluid/world.h"
+
+namespace testing {
+
+/// A world with one default material; aborts the test if creation fails.
+inline std::unique_ptr<fluid::World> makeWorld(const fluid::WorldDef& def,
+                                               const fluid::MaterialDef& material = fluid::MaterialDef{}) {
+    auto created = fluid::World::create(def);
+    if (!created) throw std::runtime_error(created.status.message());
+    auto id = created.value->createMaterial(material);
+    if (!id) throw std::runtime_error(id.status.message());
+    return std::move(created.value);
+}
+
+/// Kinetic energy of all particles [J].
+inline double kineticEnergy(const fluid::World& w) {
+    double e = 0.0;
+    for (int i = 0; i < w.particleCount(); ++i) {
+        const fluid::Vec2 v = w.velocities()[i];
+        e += 0.5 * w.particleMass(w.materials()[i]) * (double(v.x) * v.x + double(v.y) * v.y);
+    }
+    return e;
+}
+
+/// Total linear momentum [kg m/s].
+inline fluid::Vec2d momentum(const fluid::World& w) {
+    fluid::Vec2d p;
+    for (int i = 0; i < w.particleCount(); ++i) {
+        const double m = w.particleMass(w.materials()[i]);
+        p.x += m * w.velocities()[i].x;
+        p.y += m * w.velocities()[i].y;
+    }
+    return p;
+}
+
+}  // namespace testing
