@@ -17,3 +17,8 @@ target_link_libraries(fluid-tests PRIVATE fluid Catch2::Catch2)
 # Tests may reach the library's internals (grid, lattice sums) to check them against references.
 target_include_directories(fluid-tests PRIVATE ${PROJECT_SOURCE_DIR}/fluid/src ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(fluid-tests)
+
+# Counts heap allocations in the step loop; an executable of its own because it replaces operator new.
+add_executable(fluid-allocation-test fluid/allocation_test.cpp)
+target_link_libraries(fluid-allocation-test PRIVATE fluid)
+add_test(NAME "step loop allocates nothing after warm-up" COMMAND fluid-allocation-test)

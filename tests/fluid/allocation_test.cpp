@@ -1,0 +1,39 @@
+// The step loop allocates nothing after warm-up: global operator new is replaced by a counting one in
+// this executable of its own (so Catch's own allocations elsewhere are not counted).
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+
+#include "fluid/world.h"
+
+namespace {
+long long gAllocations = 0;
+}
+
+void* operator new(std::size_t size) {
+    ++gAllocations;
+    if (void* p = std::malloc(size ? size : 1)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+int main() {
+    using namespace fluid;
+    WorldDef def;
+    def.particleSpacing = 0.02f;
+    def.container.enabled = true;
+    def.container.box = Aabb{{0, 0}, {2, 2}};
+    auto w = std::move(World::create(def).value);
+    MaterialDef water;
+    water.viscosityBeta = 0.5f;  // run every pass
+    w->createMaterial(water);
+    w->fillBox(Aabb{{0, 0}, {0.6f, 1.0f}}, FillDef{});
+    for (int k = 0; k < 30; ++k) w->step(1.0f / 60.0f);  // warm-up: buffers reach their size
+    const long long before = gAllocations;
+    for (int k = 0; k < 60; ++k) w->step(1.0f / 60.0f);
+    const long long during = gAllocations - before;
+    std::printf("allocations in 60 steps after warm-up: %lld (particles %d, substeps %d)\n", during,
+                w->particleCount(), w->profile().substeps);
+    return during == 0 ? 0 : 1;
+}
