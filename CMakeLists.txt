@@ -22,6 +22,7 @@ if(FLUID_NATIVE)
 endif()
 
 add_subdirectory(fluid)
+add_subdirectory(coupling)
 if(FLUID_BUILD_DEMOS OR FLUID_BUILD_TESTS OR FLUID_BUILD_BENCH)
   add_subdirectory(demos)
 endif()

@@ -9,6 +9,9 @@ add_library(fluid
   src/lattice_fill.cpp
   src/nozzle.cpp
   src/profile.cpp
+  src/substep_access.cpp
+  src/boundary_kernel.cpp
+  src/boundary_samples.cpp
   src/passes/apply_gravity.cpp
   src/passes/predict_positions.cpp
   src/passes/apply_viscosity.cpp

@@ -52,6 +52,11 @@ void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
         maxX = std::max(maxX, cellX_[i]);
         maxY = std::max(maxY, cellY_[i]);
     }
+    lowX_ = lowX;
+    lowY_ = lowY;
+    inverseCell_ = inverseCell;
+    maxCellX_ = maxX;
+    maxCellY_ = maxY;
     width_ = static_cast<std::int64_t>(std::min<std::uint64_t>(nextPowerOfTwo(std::uint64_t(maxX) + 1), tableSize_));
     rows_ = std::int64_t(maxY) + 1;
     exact_ = width_ > maxX && static_cast<std::uint64_t>(width_) * static_cast<std::uint64_t>(rows_) <= tableSize_;
@@ -118,6 +123,33 @@ void NeighborGrid::gatherCandidates(std::int32_t cellX, std::int32_t cellY, std:
         }
     }
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+}
+
+void NeighborGrid::gatherInBox(const Aabb& box, float margin, std::vector<int>& out) const {
+    const int n = static_cast<int>(sortedCellX_.size());
+    if (n == 0) return;
+    // Cell ranges, clipped to the occupied cells; a box off the grid gathers nothing.
+    const float x0 = std::floor((box.lower.x - margin - lowX_) * inverseCell_);
+    const float x1 = std::floor((box.upper.x + margin - lowX_) * inverseCell_);
+    const float y0 = std::floor((box.lower.y - margin - lowY_) * inverseCell_);
+    const float y1 = std::floor((box.upper.y + margin - lowY_) * inverseCell_);
+    if (!(x1 >= 0.0f) || !(y1 >= 0.0f) || x0 > float(maxCellX_) || y0 > float(maxCellY_)) return;
+    const std::int64_t ix0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(x0));
+    const std::int64_t iy0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(y0));
+    const std::int64_t ix1 = std::min<std::int64_t>(maxCellX_, static_cast<std::int64_t>(std::min(x1, 2e9f)));
+    const std::int64_t iy1 = std::min<std::int64_t>(maxCellY_, static_cast<std::int64_t>(std::min(y1, 2e9f)));
+    if (exact_) {
+        for (std::int64_t y = iy0; y <= iy1; ++y) {
+            const std::uint32_t a = bucketStart_[static_cast<std::size_t>(keyOf(ix0, y))];
+            const std::uint32_t b = bucketStart_[static_cast<std::size_t>(keyOf(ix1, y)) + 1];
+            for (std::uint32_t j = a; j < b; ++j) out.push_back(static_cast<int>(j));
+        }
+        return;
+    }
+    // Wrapped table: test every particle's cell (one pass, in index order, no duplicates).
+    for (int j = 0; j < n; ++j)
+        if (sortedCellX_[j] >= ix0 && sortedCellX_[j] <= ix1 && sortedCellY_[j] >= iy0 && sortedCellY_[j] <= iy1)
+            out.push_back(j);
 }
 
 }  // namespace fluid

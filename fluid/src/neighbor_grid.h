@@ -38,6 +38,8 @@ public:
     void gatherCandidates(std::int32_t cellX, std::int32_t cellY, std::vector<int>& out) const;
     /// True when the table did not wrap (every key holds one cell).
     bool exact() const { return exact_; }
+    /// Appends every sorted particle index whose cell overlaps the box grown by margin [m].
+    void gatherInBox(const Aabb& box, float margin, std::vector<int>& out) const;
 
 private:
     std::uint64_t keyOf(std::int64_t ix, std::int64_t iy) const {
@@ -50,6 +52,8 @@ private:
     std::vector<std::int32_t> sortedCellX_, sortedCellY_;
     std::vector<std::int32_t> cellX_, cellY_;  // unsorted, scratch of build()
     std::vector<std::uint32_t> key_;           // unsorted, scratch of build()
+    float lowX_ = 0.0f, lowY_ = 0.0f, inverseCell_ = 1.0f;
+    std::int32_t maxCellX_ = 0, maxCellY_ = 0;
     std::uint64_t tableSize_ = 1;
     std::int64_t width_ = 1;
     std::int64_t rows_ = 1;

@@ -9,8 +9,11 @@ const char* passName(Pass pass) {
         case Pass::gravity: return "gravity";
         case Pass::predict: return "predict";
         case Pass::grid: return "grid";
+        case Pass::boundaries: return "boundaries";
         case Pass::viscosity: return "viscosity";
         case Pass::relaxation: return "relaxation";
+        case Pass::friction: return "friction";
+        case Pass::solids: return "solids";
         case Pass::container: return "container";
         case Pass::velocity: return "velocity";
         case Pass::count: break;

@@ -31,7 +31,8 @@ struct SubstepPlan {
 class SubstepPlanner {
 public:
     SubstepPlan plan(const SolverDef& solver, const ParticleStore& particles, const MaterialTable& materials,
-                     Vec2 gravity, float spacing, float radius, float compressionConstant, float frameDt);
+                     Vec2 gravity, float spacing, float radius, float compressionConstant, float frameDt,
+                     float solidSpeed);
 
 private:
     /// Head of the deepest column: particles binned across gravity in bins one spacing wide, the

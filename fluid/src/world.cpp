@@ -30,6 +30,8 @@ enum Feature : unsigned {
     kHasGravity = 1u << 1,
     kHasViscosity = 1u << 2,
     kHasContainer = 1u << 3,
+    kHasSolids = 1u << 4,
+    kHasBoundaries = 1u << 5,  // container or solids
 };
 
 struct PassEntry {
@@ -50,11 +52,14 @@ void runGrid(World::Impl& w, PassContext&) {
     w.grid.build(w.particles.position.data(), w.particles.size(), w.radius);
     w.particles.permute(w.grid.order());
 }
+void runBoundaries(World::Impl& w, PassContext& ctx);
 void runViscosity(World::Impl& w, PassContext& ctx) { applyViscosity(ctx, w.viscosityScratch); }
 void runRelaxation(World::Impl& w, PassContext& ctx) {
     for (int k = 0; k < w.def.solver.relaxationIterations; ++k) relaxDoubleDensity(ctx, w.relaxationScratch);
 }
+void runSolids(World::Impl& w, PassContext& ctx);
 void runContainer(World::Impl&, PassContext& ctx) { collideContainer(ctx); }
+void runFriction(World::Impl& w, PassContext& ctx) { w.boundaries.applyFriction(w.particles, w.materials, ctx.dt); }
 void runVelocity(World::Impl& w, PassContext& ctx) {
     if (updateVelocities(ctx, w.nonFinite) > 0) w.particles.removeMarked(w.nonFinite);
 }
@@ -65,8 +70,11 @@ constexpr PassEntry kPipeline[] = {
     {Pass::gravity, kHasGravity, runGravity},
     {Pass::predict, kNone, runPredict},
     {Pass::grid, kNone, runGrid},
+    {Pass::boundaries, kHasBoundaries, runBoundaries},
     {Pass::viscosity, kHasViscosity, runViscosity},
     {Pass::relaxation, kNone, runRelaxation},
+    {Pass::friction, kHasBoundaries, runFriction},
+    {Pass::solids, kHasSolids, runSolids},
     {Pass::container, kHasContainer, runContainer},
     {Pass::velocity, kNone, runVelocity},
 };
@@ -77,8 +85,18 @@ unsigned sceneFeatures(const World::Impl& w) {
         if (n.alive) f |= kHasNozzles;
     if (w.def.gravity.x != 0.0f || w.def.gravity.y != 0.0f) f |= kHasGravity;
     if (w.materials.anyViscous()) f |= kHasViscosity;
-    if (w.def.container.enabled) f |= kHasContainer;
+    if (w.def.container.enabled) f |= kHasContainer | kHasBoundaries;
     return f;
+}
+
+Aabb particleBounds(const ParticleStore& p) {
+    if (p.position.empty()) return Aabb{};
+    Aabb b{p.position[0], p.position[0]};
+    for (const Vec2& x : p.position) {
+        b.lower = Vec2{std::min(b.lower.x, x.x), std::min(b.lower.y, x.y)};
+        b.upper = Vec2{std::max(b.upper.x, x.x), std::max(b.upper.y, x.y)};
+    }
+    return b;
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point t0) {
@@ -87,7 +105,31 @@ double millisecondsSince(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+namespace {
+// Solids pass: defined here (not in passes/) because it only hands the substep to the hooks; the
+// collision itself lives with the solids (coupling/ for Box2D).
+void runSolids(World::Impl& w, PassContext& ctx) {
+    SubstepAccess access(*w.self, ctx.dt);
+    w.hooks->collide(access);
+}
+
+// Boundaries pass: container walls, then the hooks' solids, grouped by particle for the relaxation.
+void runBoundaries(World::Impl& w, PassContext& ctx) {
+    w.boundaries.clear();
+    // Room for two surfaces per particle (a corner), so that the sample list does not grow as the
+    // fluid moves along the walls.
+    w.boundaries.samples.reserve(2 * static_cast<std::size_t>(w.particles.size()));
+    const float reach = w.boundaryKernel.reach();
+    if (w.def.container.enabled) w.boundaries.addContainerWalls(w.particles, w.materials, w.def.container, reach);
+    if (w.hooks) {
+        SubstepAccess access(*w.self, ctx.dt);
+        w.hooks->sampleBoundaries(access);
+    }
+    w.boundaries.finish(w.particles.size());
+}
+}  // namespace
+
+World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) { impl_->self = this; }
 World::~World() = default;
 
 Result<std::unique_ptr<World>> World::create(const WorldDef& def) {
@@ -100,6 +142,7 @@ Result<std::unique_ptr<World>> World::create(const WorldDef& def) {
     impl->radius = def.interactionRadius > 0.0f ? def.interactionRadius : kDefaultRadiusFactor * def.particleSpacing;
     impl->lattice = computeLatticeSums(impl->radius / impl->spacing);
     impl->compressionC = compressionConstant(impl->lattice);
+    impl->boundaryKernel.build(impl->spacing, impl->radius);
     r.value.reset(new World(std::move(impl)));
     return r;
 }
@@ -244,30 +287,45 @@ Status World::destroyNozzle(NozzleId id) {
     return Status::ok();
 }
 
-Status World::step(float dt) {
+Status World::step(float dt, SolidHooks* hooks) {
     Status s = validateFrameDt(dt);
     if (!s) return s;
     Impl& w = *impl_;
     const auto stepStart = std::chrono::steady_clock::now();
     StepProfile& prof = w.profile;
     prof = StepProfile{};
-    if (materialCount() == 0) {
+    if (materialCount() == 0 || (particleCount() == 0 && w.nozzles.empty())) {
+        // Nothing to simulate; solids still advance by the whole frame.
+        if (hooks) {
+            SubstepAccess access(*this, dt);
+            hooks->advance(access, dt);
+        }
+        w.time += dt;
         prof.totalMilliseconds = millisecondsSince(stepStart);
         return Status::ok();
     }
 
+    unsigned features = sceneFeatures(w);
+    float solidSpeed = 0.0f;
+    if (hooks && hooks->hasSolidsNear(particleBounds(w.particles))) {
+        features |= kHasSolids | kHasBoundaries;
+        solidSpeed = hooks->fastestSolidSpeed();
+    }
+    w.hooks = hooks;
     const SubstepPlan plan = w.planner.plan(w.def.solver, w.particles, w.materials, w.def.gravity, w.spacing,
-                                            w.radius, w.compressionC, dt);
+                                            w.radius, w.compressionC, dt, solidSpeed);
     prof.stiffnessCapped = w.materials.setStepStiffness(plan.autoStiffness, plan.maxStiffness);
     prof.substeps = plan.substeps;
     prof.substepDt = plan.dt;
     prof.fluidDepth = plan.depth;
     for (float k : w.materials.stiffness) prof.maxStiffness = std::max(prof.maxStiffness, k);
 
-    const unsigned features = sceneFeatures(w);
     int dropped = 0;
     for (int sub = 0; sub < plan.substeps; ++sub) {
-        PassContext ctx{w.particles, w.grid, w.materials, w.def, plan.dt, w.radius, w.spacing};
+        w.boundaries.clear();
+        PassContext ctx{w.particles, w.grid,    w.materials,     w.def,
+                        plan.dt,     w.radius,  w.spacing,       &w.boundaries,
+                        &w.boundaryKernel};
         for (const PassEntry& e : kPipeline) {
             if ((e.requires & features) != e.requires) continue;
             const int before = w.particles.size();
@@ -278,13 +336,28 @@ Status World::step(float dt) {
             ++pp.runs;
             if (e.pass == Pass::velocity) dropped += before - w.particles.size();
         }
+        if (hooks) {
+            SubstepAccess access(*this, plan.dt);
+            hooks->advance(access, plan.dt);
+        }
         w.time += plan.dt;
     }
+    if (hooks && (features & kHasSolids)) {
+        SubstepAccess access(*this, plan.dt);
+        hooks->finishStep(access);
+    }
+    w.hooks = nullptr;
     for (const PassProfile& pp : prof.passes) prof.passesRun += pp.runs > 0;
     prof.totalMilliseconds = millisecondsSince(stepStart);
     if (dropped > 0)
         return Status::error("step: " + std::to_string(dropped) +
                              " particles became non-finite (numerical blow-up) and were removed");
+    return Status::ok();
+}
+
+Status World::setGravity(Vec2 gravity) {
+    if (!isFinite(gravity)) return Status::error("setGravity: gravity must be finite");
+    impl_->def.gravity = gravity;
     return Status::ok();
 }
 
@@ -327,16 +400,7 @@ const WorldDef& World::def() const { return impl_->def; }
 float World::spacing() const { return impl_->spacing; }
 float World::interactionRadius() const { return impl_->radius; }
 
-Aabb World::bounds() const {
-    const ParticleStore& p = impl_->particles;
-    if (p.position.empty()) return Aabb{};
-    Aabb b{p.position[0], p.position[0]};
-    for (const Vec2& x : p.position) {
-        b.lower = Vec2{std::min(b.lower.x, x.x), std::min(b.lower.y, x.y)};
-        b.upper = Vec2{std::max(b.upper.x, x.x), std::max(b.upper.y, x.y)};
-    }
-    return b;
-}
+Aabb World::bounds() const { return particleBounds(impl_->particles); }
 
 Vec2d World::origin() const { return impl_->def.origin; }
 

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "fluid/world.h"
+#include "boundary_kernel.h"
+#include "boundary_samples.h"
 #include "material_table.h"
 #include "neighbor_grid.h"
 #include "nozzle.h"
@@ -29,6 +31,10 @@ struct World::Impl {
     SubstepPlanner planner;
     StepProfile profile;
     double time = 0.0;
+    BoundaryKernel boundaryKernel;
+    BoundarySamples boundaries;
+    SolidHooks* hooks = nullptr;  // set for the duration of a step(dt, hooks) call
+    World* self = nullptr;        // the World this is the state of
 
     // Scratch, one per pass that needs it.
     ViscosityScratch viscosityScratch;

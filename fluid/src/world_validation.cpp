@@ -102,7 +102,11 @@ Status validateMaterialDef(const MaterialDef& d) {
         .nonNegative("MaterialDef.restDensity", d.restDensity)
         .nonNegative("MaterialDef.viscositySigma", d.viscositySigma)
         .nonNegative("MaterialDef.viscosityBeta", d.viscosityBeta)
-        .nonNegative("MaterialDef.friction", d.friction);
+        .nonNegative("MaterialDef.friction", d.friction)
+        .nonNegative("MaterialDef.restitution", d.restitution)
+        .rule(!(d.restitution > 1.0f), "MaterialDef.restitution must be <= 1 (got " + describe(d.restitution) + ")")
+        .nonNegative("MaterialDef.stickiness", d.stickiness)
+        .nonNegative("MaterialDef.stickDistance", d.stickDistance);
     return c.status();
 }
 

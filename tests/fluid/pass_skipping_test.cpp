@@ -26,6 +26,8 @@ TEST_CASE("no viscosity, no container, no gravity, no nozzle: those passes are s
     CHECK(p[Pass::emit].runs == 0);
     CHECK(p[Pass::relaxation].runs == p.substeps);
     CHECK(p[Pass::grid].runs == p.substeps);
+    CHECK(p[Pass::boundaries].runs == 0);
+    CHECK(p[Pass::friction].runs == 0);
     CHECK(p.passesRun == 4);  // predict, grid, relaxation, velocity
 }
 
@@ -41,10 +43,12 @@ TEST_CASE("each feature switches its pass on", "[fluid][profile]") {
     REQUIRE(w->createNozzle(nozzle));
     REQUIRE(w->step(1.0f / 60.0f));
     const StepProfile& p = w->profile();
-    for (Pass pass : {Pass::emit, Pass::gravity, Pass::predict, Pass::grid, Pass::viscosity, Pass::relaxation,
+    for (Pass pass : {Pass::emit, Pass::gravity, Pass::predict, Pass::grid, Pass::boundaries, Pass::viscosity,
+                      Pass::relaxation, Pass::friction,
                       Pass::container, Pass::velocity}) {
         INFO(passName(pass));
         CHECK(p[pass].runs == p.substeps);
     }
-    CHECK(p.passesRun == kPassCount);
+    CHECK(p[Pass::solids].runs == 0);  // needs SolidHooks: the coupling tests cover it
+    CHECK(p.passesRun == kPassCount - 1);
 }

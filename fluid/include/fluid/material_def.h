@@ -42,6 +42,23 @@ struct MaterialDef {
     /// sqrt(a * b), as Box2D mixes fixture friction.
     float friction = 1.0f;
 
+    /// Restitution of particle-solid contacts (Box2D bodies) [-]: 0 = the normal relative velocity is
+    /// removed (Clavet §6), 1 = it is reflected.
+    float restitution = 0.0f;
+
+    /// Stickiness k_stick of Clavet §6.2 [m/s^2]: particles within stickDistance of a solid's surface
+    /// are drawn to it by dt k_stick d (1 - d / d_stick). 0 = no stickiness.
+    float stickiness = 0.0f;
+    /// d_stick of Clavet §6.2 [m]; 0 = one particle spacing.
+    float stickDistance = 0.0f;
+
+    /// Box2D-style collision filter against solids: a particle and a fixture collide when their groups
+    /// are equal and positive, or (groups differ or are 0 and) each one's mask has the other's category
+    /// bit; equal negative groups never collide. Same rules as b2Filter.
+    std::uint16_t categoryBits = 0x0001;
+    std::uint16_t maskBits = 0xFFFF;
+    std::int16_t groupIndex = 0;
+
     /// Default particle colour, 0xAARRGGBB.
     std::uint32_t color = 0xff3080ffu;
 };

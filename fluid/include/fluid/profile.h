@@ -10,8 +10,11 @@ enum class Pass : int {
     gravity,     ///< v += g dt
     predict,     ///< xPrev = x; x += v dt
     grid,        ///< counting-sort particles into the neighbour grid (reorders particles)
+    boundaries,  ///< find walls and solids within reach of particles (boundary density)
     viscosity,   ///< pairwise viscosity impulses (Clavet §5.3)
     relaxation,  ///< double density relaxation (Clavet §4)
+    friction,    ///< Coulomb friction of walls and solids, from the relaxation's boundary push
+    solids,      ///< collision with rigid bodies through SolidHooks (Clavet §6), then their impulses
     container,   ///< collision with the static container walls
     velocity,    ///< v = (x - xPrev) / dt
     count

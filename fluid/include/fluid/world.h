@@ -21,6 +21,7 @@
 #include "fluid/material_def.h"
 #include "fluid/math.h"
 #include "fluid/profile.h"
+#include "fluid/solid_hooks.h"
 #include "fluid/status.h"
 #include "fluid/world_def.h"
 
@@ -104,9 +105,13 @@ public:
     Status destroyNozzle(NozzleId id);
 
     /// Advances the world by dt seconds (a game frame; it is split into substeps, see SolverDef).
-    /// Fails without changing anything on a non-finite or non-positive dt; reports an error if the
-    /// state became non-finite (never silently).
-    Status step(float dt);
+    /// With hooks, solids collide with the particles after each substep's relaxation and are advanced
+    /// after each substep (see SolidHooks; the Box2D coupling uses this). Fails without changing
+    /// anything on a non-finite or non-positive dt; reports an error if the state became non-finite.
+    Status step(float dt, SolidHooks* hooks = nullptr);
+
+    /// Replaces the gravity acceleration [m/s^2] (the Box2D coupling copies the b2World's).
+    Status setGravity(Vec2 gravity);
 
     /// Number of particles.
     int particleCount() const;

@@ -6,6 +6,8 @@
 
 namespace fluid {
 
+class BoundaryKernel;
+struct BoundarySamples;
 class MaterialTable;
 class NeighborGrid;
 class ParticleStore;
@@ -18,6 +20,8 @@ struct PassContext {
     float dt = 0.0f;        ///< substep length [s]
     float radius = 0.0f;    ///< interaction radius h [m]
     float spacing = 0.0f;   ///< particle spacing [m]
+    BoundarySamples* boundaries = nullptr;       ///< walls and solids near particles (may be empty)
+    const BoundaryKernel* boundaryKernel = nullptr;
 };
 
 }  // namespace fluid

@@ -8,11 +8,17 @@
 // Deviations from the paper: (1) between particles of different mass the displacement is split in
 // inverse proportion to mass (momentum is conserved; equal masses give the paper's halves);
 // (2) coincident particles (r ~ 0, no direction) are pushed apart along a direction fixed by their
-// handles, so that two particles spawned on the same spot separate deterministically.
+// handles, so that two particles spawned on the same spot separate deterministically; (3) walls and
+// solids count as fluid at rest (BoundarySample, BoundaryKernel): they add density to the particles
+// near them and push them away with the particle's own pressure, only ever repelling; the push's
+// momentum is recorded in the sample for the solid's reaction. The paper has no boundary density,
+// which leaves particles next to walls short of neighbours (low density, wrong pressure).
 #include "relax_double_density.h"
 
 #include <cmath>
 
+#include "boundary_kernel.h"
+#include "boundary_samples.h"
 #include "material_table.h"
 #include "particle_store.h"
 
@@ -69,12 +75,25 @@ void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
     const float h = ctx.radius, inverseH = 1.0f / h, dt2 = ctx.dt * ctx.dt;
     float* __restrict bx = b.x.data();
     float* __restrict by = b.y.data();
+    BoundarySamples* walls = ctx.boundaries && !ctx.boundaries->empty() ? ctx.boundaries : nullptr;
     for (int a = run.begin; a < run.end; ++a) {
         const int ci = self0 + (a - run.begin);
         const float xi = bx[ci], yi = by[ci];
         float rho, rhoNear;
         int coincident;
         densitySums(b, n, xi, yi, inverseH, rho, rhoNear, coincident);
+        int sample0 = 0, sample1 = 0;
+        if (walls) {
+            sample0 = walls->start[a];
+            sample1 = walls->start[a + 1];
+            for (int k = sample0; k < sample1; ++k) {
+                const BoundarySample& w = walls->samples[k];
+                const float d = w.distance + (xi - w.anchor.x) * w.normal.x + (yi - w.anchor.y) * w.normal.y;
+                const BoundaryKernel::Weights kw = ctx.boundaryKernel->at(d);
+                rho += kw.density;
+                rhoNear += kw.nearDensity;
+            }
+        }
         const MaterialId m = p.material[a];
         const float pressure = mt.stiffness[m] * (rho - mt.pressureRest[m]);
         const float nearPressure = mt.nearStiffness[m] * rhoNear;
@@ -92,6 +111,18 @@ void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
             by[c] += shareJ * ddy;
             sx -= (1.0f - shareJ) * ddx;
             sy -= (1.0f - shareJ) * ddy;
+        }
+        const float massA = mt.mass[m];
+        for (int k = sample0; k < sample1; ++k) {
+            BoundarySample& w = walls->samples[k];
+            const float d = w.distance + (xi - w.anchor.x) * w.normal.x + (yi - w.anchor.y) * w.normal.y;
+            const BoundaryKernel::Weights kw = ctx.boundaryKernel->at(d);
+            const float push = dt2 * maxOf(pressure * kw.push + nearPressure * kw.nearPush, 0.0f);
+            sx += push * w.normal.x;
+            sy += push * w.normal.y;
+            w.push += push;
+            w.impulse.x += massA * push * w.normal.x / ctx.dt;
+            w.impulse.y += massA * push * w.normal.y / ctx.dt;
         }
         bx[ci] += sx;
         by[ci] += sy;

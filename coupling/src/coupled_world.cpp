@@ -1,0 +1,372 @@
+// A fluid world stepped together with a user-owned b2World. One call to CoupledWorld::step(dt):
+//
+//   gravity <- b2World::GetGravity()
+//   fluid::World::step(dt, hooks):  plan substeps (fluid speed, stiffness, fastest body near fluid)
+//   for each substep of length h = dt / n:
+//     fluid: emit -> gravity -> predict -> grid -> viscosity -> relaxation
+//     hooks.collide:   for each fixture child near the fluid (AABB test, then grid cells):
+//                        swept particle-vs-shape test in the body's frame (pose now -> pose + v h),
+//                        project the particle onto the surface, remove the normal relative velocity,
+//                        Coulomb friction, restitution, stickiness (Clavet §6, §6.2);
+//                        the particle's momentum change goes to the body, at the contact point
+//     fluid: container -> velocity (v = (x - xPrev) / h)
+//     hooks.advance:   each dynamic body gets its summed impulse once (energy-limited), then
+//                      b2World::Step(h): bodies and particles advance by the same substeps
+//   hooks.finishStep:  particles left overlapping a body (it moved further than predicted) are
+//                      moved out, position only
+//
+// No pointer to a body or fixture is kept between calls: every substep walks the world's body list.
+#include "coupling/coupled_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "body_impulses.h"
+#include "collision_filter.h"
+#include "fixture_contact.h"
+
+namespace coupling {
+namespace {
+
+fluid::Vec2 toFluid(const b2Vec2& v) { return fluid::Vec2{v.x, v.y}; }
+b2Vec2 toBox2d(const fluid::Vec2& v) { return b2Vec2(v.x, v.y); }
+
+bool overlaps(const b2AABB& a, const fluid::Aabb& b) {
+    return a.lowerBound.x <= b.upper.x && a.upperBound.x >= b.lower.x && a.lowerBound.y <= b.upper.y &&
+           a.upperBound.y >= b.lower.y;
+}
+
+fluid::Aabb grown(const fluid::Aabb& b, float margin) {
+    return fluid::Aabb{{b.lower.x - margin, b.lower.y - margin}, {b.upper.x + margin, b.upper.y + margin}};
+}
+
+// The body's transform after moving for dt at its current velocities.
+b2Transform predictedTransform(const b2Body* body, float dt) {
+    const float angle = body->GetAngle() + dt * body->GetAngularVelocity();
+    const b2Vec2 center = body->GetWorldCenter() + dt * body->GetLinearVelocity();
+    b2Transform xf;
+    xf.q.Set(angle);
+    xf.p = center - b2Mul(xf.q, body->GetLocalCenter());
+    return xf;
+}
+
+// How far a body's surface can move in one second, for a bound on a frame's sweep [m/s].
+float surfaceSpeed(const b2Body* body, const b2Fixture* f) {
+    const b2AABB box = f->GetAABB(0);
+    const float reach = (box.GetCenter() - body->GetWorldCenter()).Length() + box.GetExtents().Length();
+    return body->GetLinearVelocity().Length() + std::fabs(body->GetAngularVelocity()) * reach;
+}
+
+}  // namespace
+
+class CoupledWorld::Hooks final : public fluid::SolidHooks {
+public:
+    explicit Hooks(CoupledWorld& owner) : owner_(owner) {}
+
+    bool hasSolidsNear(const fluid::Aabb& fluidBounds) override {
+        // A body may reach the fluid within the frame: grow the fluid's box by what a body covers in
+        // a tenth of a second, plus the interaction radius.
+        const float h = owner_.fluid_->interactionRadius();
+        fastest_ = 0.0f;
+        bool any = false;
+        for (b2Body* b = owner_.world_->GetBodyList(); b; b = b->GetNext()) {
+            for (b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
+                if (f->IsSensor()) continue;
+                const float speed = surfaceSpeed(b, f);
+                const fluid::Aabb reach = grown(fluidBounds, h + 0.1f * speed);
+                for (int c = 0; c < f->GetShape()->GetChildCount(); ++c) {
+                    if (!overlaps(f->GetAABB(c), reach)) continue;
+                    any = true;
+                    fastest_ = std::max(fastest_, speed);
+                }
+            }
+        }
+        return any;
+    }
+
+    float fastestSolidSpeed() override { return fastest_; }
+
+    void sampleBoundaries(fluid::SubstepAccess& access) override {
+        // The fixture children near the fluid this substep, with the body's pose now and predicted at
+        // the substep's end; the surfaces within reach of a particle become boundary samples.
+        const float dt = access.dt();
+        const float r = 0.5f * access.spacing();
+        const float reach = access.boundaryReach();
+        const fluid::Aabb fluidBox = grown(access.bounds(), access.interactionRadius());
+        const fluid::Vec2* x = access.positions();
+        const fluid::MaterialId* material = access.materials();
+        candidates_.clear();
+        impulses_.clear();
+        for (b2Body* body = owner_.world_->GetBodyList(); body; body = body->GetNext()) {
+            const b2Transform now = body->GetTransform();
+            const b2Transform next = predictedTransform(body, dt);
+            const float w = body->GetAngularVelocity();
+            for (b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
+                if (f->IsSensor()) continue;
+                for (int c = 0; c < f->GetShape()->GetChildCount(); ++c) {
+                    // Swept box of the child over the substep.
+                    b2AABB box = f->GetAABB(c);
+                    const b2Vec2 sweep = b2Mul(next, b2MulT(now, box.GetCenter())) - box.GetCenter();
+                    const float turn = std::fabs(w) * dt * box.GetExtents().Length();
+                    const float margin = turn + std::max(r, reach);
+                    box.lowerBound = b2Min(box.lowerBound, box.lowerBound + sweep) - b2Vec2(margin, margin);
+                    box.upperBound = b2Max(box.upperBound, box.upperBound + sweep) + b2Vec2(margin, margin);
+                    if (!overlaps(box, fluidBox)) continue;
+                    Candidate cand;
+                    cand.geometry.set(f, c, r);
+                    cand.body = body;
+                    cand.now = now;
+                    cand.next = next;
+                    cand.box = box;
+                    cand.slot = body->GetType() == b2_dynamicBody ? impulses_.slotOf(body) : -1;
+                    candidates_.push_back(cand);
+                }
+            }
+        }
+        for (std::size_t k = 0; k < candidates_.size(); ++k) {
+            const Candidate& cand = candidates_[k];
+            const b2Filter filter = cand.geometry.fixture->GetFilterData();
+            const float fixtureFriction = cand.geometry.fixture->GetFriction();
+            near_.clear();
+            access.particlesNear(fluid::Aabb{toFluid(cand.box.lowerBound), toFluid(cand.box.upperBound)}, near_);
+            for (int i : near_) {
+                const fluid::MaterialDef& m = access.material(material[i]);
+                if (!shouldCollide(m, filter)) continue;
+                const b2Vec2 local = b2MulT(cand.next, toBox2d(x[i]));
+                float d;
+                b2Vec2 closest;
+                if (!distanceToShape(cand.geometry, local, d, closest) || d >= reach) continue;
+                b2Vec2 n = local - closest;
+                n.Normalize();
+                const b2Vec2 worldNormal = b2Mul(cand.next.q, n);
+                access.addBoundarySample(i, toFluid(worldNormal), d, static_cast<int>(k),
+                                         toFluid(surfaceVelocityAt(cand, toBox2d(x[i]))),
+                                         std::sqrt(fixtureFriction * m.friction));
+            }
+        }
+    }
+
+    void collide(fluid::SubstepAccess& access) override {
+        const float dt = access.dt();
+        const float r = 0.5f * access.spacing();
+        fluid::Vec2* x = access.positions();
+        const fluid::Vec2* x0 = access.previous();
+        const fluid::MaterialId* material = access.materials();
+        // The pressure the relaxation applied through each body's surface, equal and opposite.
+        for (const fluid::BoundarySample& sample : access.boundarySamples()) {
+            if (sample.solid < 0) continue;
+            const Candidate& cand = candidates_[static_cast<std::size_t>(sample.solid)];
+            if (cand.slot < 0) continue;
+            impulses_.addPressure(cand.slot, -toBox2d(sample.impulse), toBox2d(x[sample.particle]));
+        }
+        for (const Candidate& cand : candidates_) {
+            b2Body* body = cand.body;
+            const b2Transform& now = cand.now;
+            const b2Transform& next = cand.next;
+            const bool dynamic = cand.slot >= 0;
+            b2Fixture* f = cand.geometry.fixture;
+            near_.clear();
+            access.particlesNear(fluid::Aabb{toFluid(cand.box.lowerBound), toFluid(cand.box.upperBound)}, near_);
+            const b2Filter filter = f->GetFilterData();
+            const float fixtureFriction = f->GetFriction();
+            for (int i : near_) {
+                const fluid::MaterialDef& m = access.material(material[i]);
+                if (!shouldCollide(m, filter)) continue;
+                const b2Vec2 start = b2MulT(now, toBox2d(x0[i]));
+                const b2Vec2 end = b2MulT(next, toBox2d(x[i]));
+                const ParticleContact contact = findContact(cand.geometry, start, end, r);
+                b2Vec2 endLocal = end;
+                b2Vec2 normal;
+                if (contact.kind == ParticleContact::kNone) {
+                    if (m.stickiness <= 0.0f) continue;
+                    // Stickiness (Clavet §6.2): drawn towards a surface within d_stick.
+                    float d;
+                    b2Vec2 closest;
+                    const float dStick = m.stickDistance > 0.0f ? m.stickDistance : access.spacing();
+                    if (!distanceToShape(cand.geometry, end, d, closest)) continue;
+                    d -= r;
+                    if (d <= 0.0f || d >= dStick) continue;
+                    normal = end - closest;
+                    normal.Normalize();
+                    endLocal = end - (dt * dt * m.stickiness * d * (1.0f - d / dStick)) * normal;
+                } else {
+                    normal = contact.normal;
+                    // Project the end onto the contact plane: the normal motion into the surface is
+                    // removed, the tangential motion kept.
+                    const float into = b2Dot(contact.center - end, normal);
+                    if (into > 0.0f) endLocal = end + into * normal;
+                }
+                const b2Vec2 world0 = toBox2d(x0[i]);
+                const b2Vec2 worldOld = toBox2d(x[i]);
+                b2Vec2 worldNew = b2Mul(next, endLocal);
+                const b2Vec2 n = b2Mul(next.q, normal);
+                if (contact.kind == ParticleContact::kInside) {
+                    // Found inside (spawned there, or a body moved onto it): move it out without an
+                    // impulse, so overlaps cannot launch bodies.
+                    const b2Vec2 out = b2Mul(next, contact.center) - worldOld;
+                    x[i] = toFluid(worldOld + out);
+                    access.previous()[i] = toFluid(world0 + out);
+                    ++owner_.stats_.pushedOut;
+                    continue;
+                }
+                // Velocities relative to the surface at the contact (moving, rotating bodies).
+                const b2Vec2 vOld = (1.0f / dt) * (worldOld - world0);
+                b2Vec2 vNew = (1.0f / dt) * (worldNew - world0);
+                const b2Vec2 vSurface = surfaceVelocityAt(cand, worldNew);
+                if (contact.kind == ParticleContact::kSurface) {
+                    b2Vec2 rel = vNew - vSurface;
+                    const float vn = b2Dot(rel, n);
+                    if (vn < 0.0f) rel -= vn * n;  // still approaching (rotation): stop it
+                    const float normalChange = std::max(b2Dot(rel + vSurface - vOld, n), 0.0f);
+                    // Coulomb friction: the tangential change is at most mu times the normal one.
+                    const float mu = std::sqrt(fixtureFriction * m.friction);
+                    b2Vec2 tangent = rel - b2Dot(rel, n) * n;
+                    const float vt = tangent.Length();
+                    if (vt > 0.0f) tangent *= std::max(vt - mu * normalChange, 0.0f) / vt;
+                    const float incoming = std::max(-b2Dot(vOld - vSurface, n), 0.0f);
+                    rel = b2Dot(rel, n) * n + tangent + (m.restitution * incoming) * n;
+                    vNew = vSurface + rel;
+                }
+                worldNew = world0 + dt * vNew;
+                x[i] = toFluid(worldNew);
+                ++owner_.stats_.contacts;
+                if (!dynamic) continue;
+                const float mass = access.mass(material[i]);
+                const float given = 0.5f * mass * (vOld.LengthSquared() - vNew.LengthSquared());
+                impulses_.add(cand.slot, -mass * (vNew - vOld), worldNew, given);
+                (void)body;
+            }
+        }
+    }
+
+    void advance(fluid::SubstepAccess&, float dt) override {
+        impulses_.apply(owner_.stats_);
+        impulses_.clear();
+        owner_.world_->Step(dt, owner_.def_.velocityIterations, owner_.def_.positionIterations);
+    }
+
+    void finishStep(fluid::SubstepAccess& access) override {
+        // Bodies have moved by Box2D's own integration, slightly off the predicted poses: move any
+        // particle still overlapping a solid shape out to its surface (position and previous position
+        // alike, so no velocity changes).
+        const float r = 0.5f * access.spacing();
+        fluid::Vec2* x = access.positions();
+        fluid::Vec2* x0 = access.previous();
+        const fluid::Aabb fluidBox = grown(access.bounds(), r);
+        for (b2Body* body = owner_.world_->GetBodyList(); body; body = body->GetNext()) {
+            const b2Transform now = body->GetTransform();
+            for (b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
+                if (f->IsSensor()) continue;
+                for (int c = 0; c < f->GetShape()->GetChildCount(); ++c) {
+                    b2AABB box = f->GetAABB(c);
+                    if (!overlaps(box, fluidBox)) continue;
+                    geometry_.set(f, c, r);
+                    near_.clear();
+                    for (int i = 0; i < access.count(); ++i) {
+                        const fluid::Vec2 p = x[i];
+                        if (p.x >= box.lowerBound.x - r && p.x <= box.upperBound.x + r && p.y >= box.lowerBound.y - r &&
+                            p.y <= box.upperBound.y + r)
+                            near_.push_back(i);
+                    }
+                    const b2Filter filter = f->GetFilterData();
+                    for (int i : near_) {
+                        if (!shouldCollide(access.material(access.materials()[i]), filter)) continue;
+                        const b2Vec2 local = b2MulT(now, toBox2d(x[i]));
+                        const ParticleContact contact = findContact(geometry_, local, local, r);
+                        if (contact.kind != ParticleContact::kInside) continue;
+                        const b2Vec2 out = b2Mul(now, contact.center) - toBox2d(x[i]);
+                        x[i] = toFluid(toBox2d(x[i]) + out);
+                        x0[i] = toFluid(toBox2d(x0[i]) + out);
+                        ++owner_.stats_.pushedOut;
+                    }
+                }
+            }
+        }
+    }
+
+private:
+    // A fixture child near the fluid in this substep.
+    struct Candidate {
+        FixtureGeometry geometry;
+        b2Body* body = nullptr;
+        b2Transform now, next;  // body pose at the substep's start and predicted end
+        b2AABB box;             // swept, grown box of the child
+        int slot = -1;          // impulse slot (dynamic bodies only)
+    };
+
+    // Velocity of the body's surface at a world point at the substep's end [m/s]; 0 for static bodies.
+    static b2Vec2 surfaceVelocityAt(const Candidate& c, const b2Vec2& point) {
+        if (c.body->GetType() == b2_staticBody) return b2Vec2(0.0f, 0.0f);
+        const b2Vec2 center = b2Mul(c.next, c.body->GetLocalCenter());
+        return c.body->GetLinearVelocity() + b2Cross(c.body->GetAngularVelocity(), point - center);
+    }
+
+    CoupledWorld& owner_;
+    float fastest_ = 0.0f;
+    FixtureGeometry geometry_;  // finishStep's scratch
+    std::vector<Candidate> candidates_;
+    BodyImpulses impulses_;
+    std::vector<int> near_;
+};
+
+CoupledWorld::CoupledWorld(b2World* world, std::unique_ptr<fluid::World> fluid, const CouplingDef& def)
+    : world_(world), fluid_(std::move(fluid)), def_(def), hooks_(std::make_unique<Hooks>(*this)) {}
+
+CoupledWorld::~CoupledWorld() = default;
+
+fluid::Result<std::unique_ptr<CoupledWorld>> CoupledWorld::create(b2World* world, const fluid::WorldDef& fluidDef,
+                                                                  const CouplingDef& def) {
+    fluid::Result<std::unique_ptr<CoupledWorld>> r;
+    if (world == nullptr) {
+        r.status = fluid::Status::error("CoupledWorld::create: world must not be null");
+        return r;
+    }
+    if (def.velocityIterations < 1 || def.positionIterations < 0) {
+        r.status = fluid::Status::error("CouplingDef.velocityIterations must be >= 1 and positionIterations >= 0");
+        return r;
+    }
+    fluid::WorldDef d = fluidDef;
+    d.gravity = toFluid(world->GetGravity());
+    auto created = fluid::World::create(d);
+    if (!created) {
+        r.status = created.status;
+        return r;
+    }
+    r.value.reset(new CoupledWorld(world, std::move(created.value), def));
+    return r;
+}
+
+fluid::Status CoupledWorld::step(float dt) {
+    stats_ = CouplingStats{};
+    fluid::Status s = fluid_->setGravity(toFluid(world_->GetGravity()));
+    if (!s) return s;
+    return fluid_->step(dt, hooks_.get());
+}
+
+void CoupledWorld::shiftOrigin(const b2Vec2& newOrigin) {
+    world_->ShiftOrigin(newOrigin);
+    fluid_->shiftOrigin(toFluid(newOrigin));
+}
+
+int CoupledWorld::countParticlesInside(float depth) const {
+    int count = 0;
+    const fluid::Vec2* x = fluid_->positions();
+    const int n = fluid_->particleCount();
+    for (b2Body* body = world_->GetBodyList(); body; body = body->GetNext()) {
+        for (b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
+            if (f->IsSensor()) continue;
+            const b2AABB box = f->GetAABB(0);
+            for (int i = 0; i < n; ++i) {
+                if (x[i].x < box.lowerBound.x || x[i].x > box.upperBound.x || x[i].y < box.lowerBound.y ||
+                    x[i].y > box.upperBound.y)
+                    continue;
+                if (!shouldCollide(fluid_->material(fluid_->materials()[i]), f->GetFilterData())) continue;
+                count += insideByMore(f, toBox2d(x[i]), depth);
+            }
+        }
+    }
+    return count;
+}
+
+}  // namespace coupling

@@ -1,0 +1,52 @@
+// Tabulated kernel sums of a solid half-plane of virtual particles; see boundary_kernel.h.
+#include "boundary_kernel.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fluid {
+namespace {
+constexpr int kTableSize = 128;
+constexpr int kSamplesAlong = 400;  // midpoint rule along the surface
+}  // namespace
+
+void BoundaryKernel::build(float spacing, float radius) {
+    const double s = spacing, h = radius;
+    reach_ = static_cast<float>(h - 0.5 * s);
+    table_.assign(kTableSize + 1, Weights{});
+    inverseStep_ = kTableSize / reach_;
+    for (int k = 0; k <= kTableSize; ++k) {
+        const double d = reach_ * k / kTableSize;
+        double w[4] = {0, 0, 0, 0};
+        for (int row = 0;; ++row) {
+            const double y = d + 0.5 * s + row * s;  // depth of the virtual row below the particle
+            if (y >= h) break;
+            const double half = std::sqrt(h * h - y * y);
+            const double dx = 2.0 * half / kSamplesAlong;
+            for (int j = 0; j < kSamplesAlong; ++j) {
+                const double x = -half + (j + 0.5) * dx;
+                const double r = std::sqrt(x * x + y * y);
+                const double u = 1.0 - r / h;
+                const double weight = dx / s;  // virtual particles per unit length: 1 / s
+                w[0] += weight * u * u;
+                w[1] += weight * u * u * u;
+                w[2] += weight * u * (y / r);
+                w[3] += weight * u * u * (y / r);
+            }
+        }
+        table_[k] = Weights{float(w[0]), float(w[1]), float(w[2]), float(w[3])};
+    }
+}
+
+BoundaryKernel::Weights BoundaryKernel::at(float distance) const {
+    const float t = std::max(distance, 0.0f) * inverseStep_;
+    if (!(t < float(kTableSize))) return Weights{};
+    const int k = static_cast<int>(t);
+    const float f = t - float(k);
+    const Weights& a = table_[k];
+    const Weights& b = table_[k + 1];
+    return Weights{a.density + f * (b.density - a.density), a.nearDensity + f * (b.nearDensity - a.nearDensity),
+                   a.push + f * (b.push - a.push), a.nearPush + f * (b.nearPush - a.nearPush)};
+}
+
+}  // namespace fluid
