@@ -22,3 +22,13 @@ catch_discover_tests(fluid-tests)
 add_executable(fluid-allocation-test fluid/allocation_test.cpp)
 target_link_libraries(fluid-allocation-test PRIVATE fluid)
 add_test(NAME "step loop allocates nothing after warm-up" COMMAND fluid-allocation-test)
+
+add_executable(coupling-tests
+  main.cpp
+  coupling/momentum_test.cpp
+  coupling/contact_test.cpp
+  coupling/world_test.cpp
+)
+target_link_libraries(coupling-tests PRIVATE coupling Catch2::Catch2)
+target_include_directories(coupling-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+catch_discover_tests(coupling-tests)

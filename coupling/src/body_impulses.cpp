@@ -22,6 +22,16 @@ void BodyImpulses::add(int slot, const b2Vec2& impulse, const b2Vec2& worldPoint
     e.energyGiven += energyGiven;
 }
 
+b2Vec2 BodyImpulses::velocityAt(int slot, const b2Vec2& worldPoint) const {
+    const Entry& e = entries_[static_cast<std::size_t>(slot)];
+    const b2Body* b = e.body;
+    const float mass = b->GetMass();
+    const float inertia = b->GetInertia() - mass * b->GetLocalCenter().LengthSquared();
+    const b2Vec2 v = b->GetLinearVelocity() + (mass > 0.0f ? 1.0f / mass : 0.0f) * e.linear;
+    const float w = b->GetAngularVelocity() + (inertia > 0.0f ? e.angular / inertia : 0.0f);
+    return v + b2Cross(w, worldPoint - b->GetWorldCenter());
+}
+
 void BodyImpulses::addPressure(int slot, const b2Vec2& impulse, const b2Vec2& worldPoint) {
     Entry& e = entries_[static_cast<std::size_t>(slot)];
     e.pressureLinear += impulse;

@@ -19,6 +19,10 @@ public:
     /// Adds a collision impulse [N s] at a world point, and the kinetic energy [J] the particle lost
     /// in giving it (energy-limited in apply()).
     void add(int slot, const b2Vec2& impulse, const b2Vec2& worldPoint, float energyGiven);
+    /// The body's velocity at a world point with this substep's collision impulses so far included
+    /// [m/s], so that each further particle meets the body as the earlier ones left it (many light
+    /// particles cannot together push a body past their own speed).
+    b2Vec2 velocityAt(int slot, const b2Vec2& worldPoint) const;
     /// Adds a pressure impulse [N s] at a world point: the fluid's pressure on the body's surface
     /// (buoyancy), whose energy comes from the fluid's weight, so it is not energy-limited.
     void addPressure(int slot, const b2Vec2& impulse, const b2Vec2& worldPoint);

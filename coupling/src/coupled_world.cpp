@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "body_impulses.h"
@@ -65,16 +66,15 @@ public:
     explicit Hooks(CoupledWorld& owner) : owner_(owner) {}
 
     bool hasSolidsNear(const fluid::Aabb& fluidBounds) override {
-        // A body may reach the fluid within the frame: grow the fluid's box by what a body covers in
-        // a tenth of a second, plus the interaction radius.
-        const float h = owner_.fluid_->interactionRadius();
+        // A body may reach the fluid within the frame: grow the fluid's reach by what a body covers
+        // in a tenth of a second (frames are shorter than that).
         fastest_ = 0.0f;
         bool any = false;
         for (b2Body* b = owner_.world_->GetBodyList(); b; b = b->GetNext()) {
             for (b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
                 if (f->IsSensor()) continue;
                 const float speed = surfaceSpeed(b, f);
-                const fluid::Aabb reach = grown(fluidBounds, h + 0.1f * speed);
+                const fluid::Aabb reach = grown(fluidBounds, 0.1f * speed);
                 for (int c = 0; c < f->GetShape()->GetChildCount(); ++c) {
                     if (!overlaps(f->GetAABB(c), reach)) continue;
                     any = true;
@@ -114,16 +114,20 @@ public:
                     box.upperBound = b2Max(box.upperBound, box.upperBound + sweep) + b2Vec2(margin, margin);
                     if (!overlaps(box, fluidBox)) continue;
                     Candidate cand;
-                    cand.geometry.set(f, c, r);
+                    cand.fixture = f;
+                    cand.child = c;
                     cand.body = body;
                     cand.now = now;
                     cand.next = next;
                     cand.box = box;
                     cand.slot = body->GetType() == b2_dynamicBody ? impulses_.slotOf(body) : -1;
-                    candidates_.push_back(cand);
+                    candidates_.push_back(std::move(cand));
                 }
             }
         }
+        // Geometry is set in place, once the list no longer grows: a chain child's b2DistanceProxy
+        // points into its own buffer, so a copied proxy would point at the old one.
+        for (Candidate& cand : candidates_) cand.geometry.set(cand.fixture, cand.child, r);
         for (std::size_t k = 0; k < candidates_.size(); ++k) {
             const Candidate& cand = candidates_[k];
             const b2Filter filter = cand.geometry.fixture->GetFilterData();
@@ -213,7 +217,7 @@ public:
                 // Velocities relative to the surface at the contact (moving, rotating bodies).
                 const b2Vec2 vOld = (1.0f / dt) * (worldOld - world0);
                 b2Vec2 vNew = (1.0f / dt) * (worldNew - world0);
-                const b2Vec2 vSurface = surfaceVelocityAt(cand, worldNew);
+                const b2Vec2 vSurface = dynamic ? impulses_.velocityAt(cand.slot, worldNew) : surfaceVelocityAt(cand, worldNew);
                 if (contact.kind == ParticleContact::kSurface) {
                     b2Vec2 rel = vNew - vSurface;
                     const float vn = b2Dot(rel, n);
@@ -288,6 +292,8 @@ public:
 private:
     // A fixture child near the fluid in this substep.
     struct Candidate {
+        b2Fixture* fixture = nullptr;
+        int child = 0;
         FixtureGeometry geometry;
         b2Body* body = nullptr;
         b2Transform now, next;  // body pose at the substep's start and predicted end

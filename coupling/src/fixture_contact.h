@@ -9,7 +9,8 @@
 
 namespace coupling {
 
-/// One fixture child prepared for particle tests, in the body's local frame.
+/// One fixture child prepared for particle tests, in the body's local frame. Not copyable: for chain
+/// children the proxy points into its own buffer.
 struct FixtureGeometry {
     b2Fixture* fixture = nullptr;
     int child = 0;
@@ -18,6 +19,12 @@ struct FixtureGeometry {
     b2Vec2 localCentroid;      ///< a point inside solid shapes (polygon centroid, circle centre)
     float extent = 0.0f;       ///< radius of a disc about localCentroid that holds the shape [m]
     bool solid = false;        ///< polygon or circle (has an inside); edges and chains do not
+
+    FixtureGeometry() = default;
+    FixtureGeometry(const FixtureGeometry&) = delete;
+    FixtureGeometry& operator=(const FixtureGeometry&) = delete;
+    FixtureGeometry(FixtureGeometry&&) noexcept = default;  // moved only before set()
+    FixtureGeometry& operator=(FixtureGeometry&&) noexcept = default;
 
     /// Prepares child `child` of fixture for particles of collision radius particleRadius [m].
     void set(b2Fixture* f, int childIndex, float particleRadius);

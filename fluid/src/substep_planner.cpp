@@ -43,7 +43,7 @@ float SubstepPlanner::measureDepth(const ParticleStore& particles, Vec2 down, fl
 
 SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& particles,
                                  const MaterialTable& materials, Vec2 gravity, float spacing, float radius,
-                                 float compressionC, float frameDt, float solidSpeed) {
+                                 float compressionC, float frameDt, float fastestSpeed) {
     SubstepPlan p;
     const float g = length(gravity);
     const Vec2 down = g > 1e-6f ? (1.0f / g) * gravity : Vec2{0.0f, -1.0f};
@@ -57,10 +57,7 @@ SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& p
     if (solver.substeps > 0) {
         p.substeps = solver.substeps;
     } else {
-        float maxSpeed = 0.0f;
-        for (const Vec2& v : particles.velocity) maxSpeed = std::max(maxSpeed, dot(v, v));
-        maxSpeed = std::max(std::sqrt(maxSpeed), solidSpeed);
-        const double bySpeed = std::ceil(double(maxSpeed) * frameDt / (solver.maxMoveFraction * radius));
+        const double bySpeed = std::ceil(double(fastestSpeed) * frameDt / (solver.maxMoveFraction * radius));
         const float requested = materials.largestRequestedStiffness(p.autoStiffness);
         const double byStiffness =
             requested > 0.0f ? std::ceil(frameDt / std::sqrt(solver.stabilityLimit * radius / requested)) : 1.0;

@@ -30,9 +30,10 @@ struct SubstepPlan {
 
 class SubstepPlanner {
 public:
+    /// fastestSpeed: the fastest particle or solid surface near the fluid [m/s].
     SubstepPlan plan(const SolverDef& solver, const ParticleStore& particles, const MaterialTable& materials,
                      Vec2 gravity, float spacing, float radius, float compressionConstant, float frameDt,
-                     float solidSpeed);
+                     float fastestSpeed);
 
 private:
     /// Head of the deepest column: particles binned across gravity in bins one spacing wide, the

@@ -306,14 +306,23 @@ Status World::step(float dt, SolidHooks* hooks) {
     }
 
     unsigned features = sceneFeatures(w);
-    float solidSpeed = 0.0f;
-    if (hooks && hooks->hasSolidsNear(particleBounds(w.particles))) {
-        features |= kHasSolids | kHasBoundaries;
-        solidSpeed = hooks->fastestSolidSpeed();
+    float fastest = 0.0f;
+    for (const Vec2& v : w.particles.velocity) fastest = std::max(fastest, dot(v, v));
+    fastest = std::sqrt(fastest);
+    if (hooks) {
+        // Solids count when they come within reach of where the fluid can get to in this frame.
+        const float sweep = fastest * dt + w.radius;
+        Aabb reach = particleBounds(w.particles);
+        reach.lower = reach.lower - Vec2{sweep, sweep};
+        reach.upper = reach.upper + Vec2{sweep, sweep};
+        if (hooks->hasSolidsNear(reach)) {
+            features |= kHasSolids | kHasBoundaries;
+            fastest = std::max(fastest, hooks->fastestSolidSpeed());
+        }
     }
     w.hooks = hooks;
     const SubstepPlan plan = w.planner.plan(w.def.solver, w.particles, w.materials, w.def.gravity, w.spacing,
-                                            w.radius, w.compressionC, dt, solidSpeed);
+                                            w.radius, w.compressionC, dt, fastest);
     prof.stiffnessCapped = w.materials.setStepStiffness(plan.autoStiffness, plan.maxStiffness);
     prof.substeps = plan.substeps;
     prof.substepDt = plan.dt;

@@ -73,7 +73,8 @@ private:
 class SolidHooks {
 public:
     virtual ~SolidHooks() = default;
-    /// Asked once per step: do any solids overlap the fluid's bounds? If not, the solid passes are
+    /// Asked once per step: do any solids overlap the box the fluid can reach this frame (its bounds
+    /// grown by the fastest particle's travel and h)? If not, the solid passes are
     /// skipped for the whole step (the profile shows it) and only advance() is called per substep.
     virtual bool hasSolidsNear(const Aabb& fluidBounds) = 0;
     /// Fastest surface speed of a solid near the fluid [m/s]; the substep planner keeps it below the
