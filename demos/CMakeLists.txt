@@ -1,6 +1,9 @@
 # Demos: the `scenes` library (shared by fluid-demo, the tests and the benchmarks) and the headless runner.
 
-# Scenes and the measures every scene takes the same way. Needs only the core library.
+# Scenes and the measures every scene takes the same way. The scenes with bodies own a b2World and step
+# it through the coupling (target `coupling`, defined in coupling/ before this folder is added); as a
+# game would, they create their bodies with Box2D's own API, so Box2D is linked here too.
+find_package(box2d REQUIRED)
 add_library(scenes STATIC
   scenes/json_writer.cpp
   scenes/state_checks.cpp
@@ -15,9 +18,13 @@ add_library(scenes STATIC
   scenes/scene_registry.cpp
   scenes/dam_break.cpp
   scenes/pool_at_rest.cpp
+  scenes/body_queries.cpp
+  scenes/floating_crates.cpp
+  scenes/water_wheel.cpp
+  scenes/stirred_pool.cpp
 )
 target_include_directories(scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(scenes PUBLIC fluid::fluid)
+target_link_libraries(scenes PUBLIC fluid::fluid coupling box2d::box2d)
 
 # fluid-demo: runs any scene headless; PNG frames through Debian's libstb (pkg-config name `stb`).
 if(FLUID_BUILD_DEMOS)

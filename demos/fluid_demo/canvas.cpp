@@ -72,4 +72,25 @@ void Canvas::drawLine(fluid::Vec2 a, fluid::Vec2 b, int thickness, Rgb color) {
         for (int x = xLow; x <= xHigh; ++x) set(x, y, color);
 }
 
+void Canvas::drawSegment(fluid::Vec2 a, fluid::Vec2 b, int thickness, Rgb color) {
+    if (!fluid::isFinite(a) || !fluid::isFinite(b)) return;
+    const float ax = toPixelX(a.x), ay = toPixelY(a.y), bx = toPixelX(b.x), by = toPixelY(b.y);
+    // Skip segments far outside the picture (a wall body reaching beyond the view is clipped per pixel).
+    const float reach = float(width_ + height_);
+    if (std::max(ax, bx) < -reach || std::min(ax, bx) > reach + width_ || std::max(ay, by) < -reach ||
+        std::min(ay, by) > reach + height_)
+        return;
+    // A square brush stamped every half pixel along the segment.
+    const float length = std::hypot(bx - ax, by - ay);
+    const int stamps = std::max(1, static_cast<int>(std::ceil(2.0f * length)));
+    const int half = thickness / 2;
+    for (int k = 0; k <= stamps; ++k) {
+        const float t = float(k) / float(stamps);
+        const int x = static_cast<int>(std::floor(ax + t * (bx - ax))) - half;
+        const int y = static_cast<int>(std::floor(ay + t * (by - ay))) - half;
+        for (int dy = 0; dy < thickness; ++dy)
+            for (int dx = 0; dx < thickness; ++dx) set(x + dx, y + dy, color);
+    }
+}
+
 }  // namespace fluid_demo

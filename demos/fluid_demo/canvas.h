@@ -31,6 +31,8 @@ public:
     void fillDisc(fluid::Vec2 center, float radiusPixels, Rgb color);
     /// An axis-aligned line segment from a to b (world points), `thickness` pixels wide.
     void drawLine(fluid::Vec2 a, fluid::Vec2 b, int thickness, Rgb color);
+    /// A line segment of any direction from a to b (world points), `thickness` pixels wide.
+    void drawSegment(fluid::Vec2 a, fluid::Vec2 b, int thickness, Rgb color);
 
 private:
     void set(int x, int y, Rgb color);

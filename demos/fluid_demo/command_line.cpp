@@ -47,10 +47,13 @@ std::string helpText() {
         "  --steps N         frames to run, N >= 0 (default: the scene's, long enough to settle)\n"
         "  --dt S            frame length in seconds, S > 0 (default 1/60)\n"
         "  --substeps K      substeps per frame, K >= 0; 0 = the solver's adaptive choice (default 0)\n"
-        "  --particles N     about N particles, N > 0; the scene scales its spacing (default: the scene's)\n"
+        "  --particles N     about N particles, N > 0; the scene scales its spacing (default: the scene's;\n"
+        "                    water_wheel, fed by a nozzle, takes N as a cap hint: spacing 0.02 sqrt(6000/N) m)\n"
         "  --threads T       worker threads, T >= 1 (accepted; the library has no threads yet)\n"
+        "  --crates N        crates in floating_crates, N >= 0 (default 6; other scenes ignore it)\n"
         "  --frames DIR      write PNG images DIR/<scene>_00000.png, ... (DIR is created if missing);\n"
-        "                    image k shows the state after k * N steps (image 0: the initial state)\n"
+        "                    image k shows the state after k * N steps (image 0: the initial state),\n"
+        "                    with the outlines of the scene's Box2D fixtures\n"
         "  --every N         with --frames: an image every N steps, N >= 1 (default 1)\n"
         "  --preset NAME     fast, balanced or accurate (accepted; a no-op until the library has presets)\n"
         "  --json            print one JSON object with the run's figures as the last line on stdout\n"
@@ -91,7 +94,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
         }
         const bool takesValue = flag == "--scene" || flag == "--steps" || flag == "--dt" ||
                                 flag == "--substeps" || flag == "--particles" || flag == "--threads" ||
-                                flag == "--frames" || flag == "--every" || flag == "--preset";
+                                flag == "--crates" || flag == "--frames" || flag == "--every" || flag == "--preset";
         const bool isSwitch = flag == "--help" || flag == "-h" || flag == "--list" || flag == "--json";
         if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
         if (isSwitch && hasInlineValue) return fail(flag + " takes no value");
@@ -121,6 +124,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
             if (!parseInt(value, 1, o.particles)) return fail("--particles must be an integer > 0 (got " + value + ")");
         } else if (flag == "--threads") {
             if (!parseInt(value, 1, o.threads)) return fail("--threads must be an integer >= 1 (got " + value + ")");
+        } else if (flag == "--crates") {
+            if (!parseInt(value, 0, o.crates)) return fail("--crates must be an integer >= 0 (got " + value + ")");
         } else if (flag == "--frames") {
             if (value.empty()) return fail("--frames needs a folder name");
             o.framesDir = value;

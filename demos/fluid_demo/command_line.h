@@ -16,6 +16,7 @@ struct DemoOptions {
     int substeps = 0;      ///< 0 = adaptive
     int particles = 0;     ///< 0 = the scene's default
     int threads = 1;
+    int crates = -1;       ///< crates of scenes with crates; -1 = the scene's default
     std::string framesDir; ///< empty = no images
     int every = 1;         ///< write an image every N steps
     std::string preset;    ///< "fast", "balanced" or "accurate"; stored, a no-op until presets exist

@@ -1,4 +1,5 @@
-// PNG frames of a scene for fluid-demo --frames: the tank, its walls, and particles coloured by speed.
+// PNG frames of a scene for fluid-demo --frames: the tank, its walls, particles coloured by speed, and
+// the outlines of every fixture of the scene's b2World (when it has one).
 #pragma once
 
 #include <string>

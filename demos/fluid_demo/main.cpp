@@ -22,6 +22,7 @@ scenes::SceneOptions sceneOptions(const fluid_demo::DemoOptions& o) {
     s.dt = o.dt;
     s.substeps = o.substeps;
     s.threads = o.threads;
+    s.crates = o.crates;
     s.preset = o.preset;
     return s;
 }

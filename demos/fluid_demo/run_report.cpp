@@ -21,7 +21,7 @@ std::string jsonReport(const scenes::Scene& scene, const DemoOptions& options, c
     json.beginObject();
     json.key("scene").string(scene.name());
     json.key("particles").integer(scene.world().particleCount());
-    json.key("bodies").integer(0);   // no rigid bodies before the Box2D coupling
+    json.key("bodies").integer(scene.bodyCount());  // dynamic and kinematic Box2D bodies
     json.key("springs").integer(0);  // no springs yet
     json.key("steps").integer(stats.steps());
     json.key("dt").number(scene.options().dt);
@@ -38,7 +38,7 @@ std::string jsonReport(const scenes::Scene& scene, const DemoOptions& options, c
     json.key("ns_per_particle_substep").number(nsPerParticleSubstep(scene, stats));
     json.key("finite").boolean(m.finite());
     json.key("escaped").integer(m.maxEscaped());
-    json.key("inside_bodies").integer(0);  // no bodies yet
+    json.key("inside_bodies").integer(scene.maxInsideBodies());
     json.key("mean_density_error").number(m.densityError().mean);
     json.key("max_speed").number(m.maxSpeed());
     if (!error.empty()) json.key("error").string(error);
@@ -50,15 +50,16 @@ std::string jsonReport(const scenes::Scene& scene, const DemoOptions& options, c
 
 std::string textReport(const scenes::Scene& scene, const DemoOptions& options, const StepStats& stats) {
     const scenes::RunMeasures& m = scene.measures();
-    char buffer[512];
+    char buffer[768];
     std::snprintf(buffer, sizeof buffer,
                   "scene %s: %d particles, %d steps of %.6g s, threads %d\n"
                   "  %.3f ms/step (median after warm-up), substeps last %d / max %d / mean %.2f, %.1f ns per particle-substep\n"
-                  "  finite %s, escaped %d (max over steps), max speed %.3f m/s, mean interior density error %.4f\n",
+                  "  finite %s, escaped %d (max over steps), max speed %.3f m/s, mean interior density error %.4f\n"
+                  "  bodies %d, inside bodies %d (max over steps)\n",
                   scene.name(), scene.world().particleCount(), stats.steps(), double(scene.options().dt),
                   options.threads, stats.medianMilliseconds(), stats.lastSubsteps(), stats.maxSubsteps(),
                   stats.meanSubsteps(), nsPerParticleSubstep(scene, stats), m.finite() ? "yes" : "NO",
-                  m.maxEscaped(), m.maxSpeed(), m.densityError().mean);
+                  m.maxEscaped(), m.maxSpeed(), m.densityError().mean, scene.bodyCount(), scene.maxInsideBodies());
     std::string text = buffer;
     scenes::JsonWriter metrics;
     scene.writeMetrics(metrics);

@@ -1,4 +1,4 @@
-// Interior particles: more than h from the free surface and from the walls (see interior_particles.h).
+// Interior particles: more than h from the free surface, the walls and the bodies (see interior_particles.h).
 #include "scenes/interior_particles.h"
 
 #include <algorithm>
@@ -23,7 +23,8 @@ bool farFromWalls(fluid::Vec2 p, const SceneBounds& bounds, float h) {
 
 }  // namespace
 
-void classifyInterior(const fluid::World& world, const SceneBounds& bounds, InteriorSet& out) {
+void classifyInterior(const fluid::World& world, const SceneBounds& bounds, InteriorSet& out,
+                      const NearSolidTest& nearSolid) {
     const int n = world.particleCount();
     const fluid::Vec2* x = world.positions();
     const fluid::MaterialId* material = world.materials();
@@ -71,6 +72,7 @@ void classifyInterior(const fluid::World& world, const SceneBounds& bounds, Inte
     for (int i = 0; i < n; ++i) {
         if (out.surface[i] || !fluid::isFinite(x[i]) || !std::isfinite(out.densities[i])) continue;
         if (!farFromWalls(x[i], bounds, h) || surfaceWithinH(x[i])) continue;
+        if (nearSolid && nearSolid(x[i], h)) continue;
         out.interior[i] = 1;
         ++out.interiorCount;
     }

@@ -1,8 +1,10 @@
 // Which particles are interior (DESIGN.md "Measures"): more than one interaction radius h from the free
-// surface and from every wall of the scene's tank. Shared by the density error and the hydrostatic fit.
+// surface, from every wall of the scene's tank and from the scene's bodies. Shared by the density error
+// and the hydrostatic fit.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <fluid/world.h>
@@ -24,9 +26,14 @@ struct InteriorSet {
     int surfaceCount = 0;
 };
 
+/// Whether a point lies within a distance [m] of a solid body (or inside one); empty = no bodies.
+using NearSolidTest = std::function<bool(fluid::Vec2 point, float distance)>;
+
 /// Classifies every particle of world's current state. The surface particles go into a bucket grid of
 /// cell size h (sorted cell keys, so any coordinate range works); each candidate looks at 3x3 cells.
-/// Non-finite particles are neither surface nor interior.
-void classifyInterior(const fluid::World& world, const SceneBounds& bounds, InteriorSet& out);
+/// With nearSolid, a particle within h of a body is not interior either. Non-finite particles are
+/// neither surface nor interior.
+void classifyInterior(const fluid::World& world, const SceneBounds& bounds, InteriorSet& out,
+                      const NearSolidTest& nearSolid = {});
 
 }  // namespace scenes

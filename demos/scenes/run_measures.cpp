@@ -24,7 +24,8 @@ void RunMeasures::begin(int plannedSteps, float dt) {
     density_ = DensityErrorWindow(window);
 }
 
-void RunMeasures::sample(const fluid::World& world, const SceneBounds& bounds, int stepsTaken) {
+void RunMeasures::sample(const fluid::World& world, const SceneBounds& bounds, int stepsTaken,
+                         const NearSolidTest& nearSolid) {
     lastEscaped_ = countEscaped(world, bounds);
     maxEscaped_ = std::max(maxEscaped_, lastEscaped_);
     const double speed = scenes::maxSpeed(world);
@@ -35,7 +36,7 @@ void RunMeasures::sample(const fluid::World& world, const SceneBounds& bounds, i
     }
     if (!allFinite(world)) finite_ = false;
     if (stepsTaken >= firstDensityStep_) {
-        classifyInterior(world, bounds, interior_);
+        classifyInterior(world, bounds, interior_, nearSolid);
         density_.add(measureDensityError(interior_));
     }
 }

@@ -18,8 +18,10 @@ public:
     /// begins the last simulated second on (every frame of it, and of any frames past the plan).
     void begin(int plannedSteps, float dt);
 
-    /// Samples the world after step number `stepsTaken` (1 = after the first step).
-    void sample(const fluid::World& world, const SceneBounds& bounds, int stepsTaken);
+    /// Samples the world after step number `stepsTaken` (1 = after the first step). nearSolid (scenes
+    /// with bodies) keeps particles within h of a body out of the density error.
+    void sample(const fluid::World& world, const SceneBounds& bounds, int stepsTaken,
+                const NearSolidTest& nearSolid = {});
 
     int maxEscaped() const { return maxEscaped_; }
     int lastEscaped() const { return lastEscaped_; }

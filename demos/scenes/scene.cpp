@@ -1,10 +1,16 @@
-// The scene base: option checks, world creation, and the step with its shared measures (see scene.h).
+// The scene base: option checks, world creation (fluid-only or coupled to a b2World), and the step
+// with its shared measures (see scene.h).
 #include "scenes/scene.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
+
+#include <box2d/box2d.h>
+#include <coupling/coupled_world.h>
+
+#include "scenes/body_queries.h"
 
 namespace scenes {
 namespace {
@@ -18,10 +24,15 @@ fluid::Status checkOptions(const SceneOptions& o) {
         return fluid::Status::error("SceneOptions.substeps must be >= 0 (got " + std::to_string(o.substeps) + ")");
     if (o.threads < 0)
         return fluid::Status::error("SceneOptions.threads must be >= 0 (got " + std::to_string(o.threads) + ")");
+    if (o.crates < -1)
+        return fluid::Status::error("SceneOptions.crates must be >= 0, or -1 for the scene's default (got " +
+                                    std::to_string(o.crates) + ")");
     return fluid::Status::ok();
 }
 
 }  // namespace
+
+Scene::Scene(const SceneOptions& options) : options_(options) {}
 
 Scene::~Scene() = default;
 
@@ -30,7 +41,7 @@ fluid::Status Scene::initialize() {
     if (!status) return status;
     status = build();
     if (!status) return status;
-    if (!world_) return fluid::Status::error(std::string("scene ") + name() + " built no world");
+    if (!fluid_) return fluid::Status::error(std::string("scene ") + name() + " built no world");
     measures_.begin(defaultSteps(), options_.dt);
     return fluid::Status::ok();
 }
@@ -39,14 +50,28 @@ void Scene::planSteps(int steps) { measures_.begin(steps, options_.dt); }
 
 fluid::Status Scene::step() {
     using Clock = std::chrono::steady_clock;
+    beforeStep();
     const Clock::time_point start = Clock::now();
-    fluid::Status status = world_->step(options_.dt);
+    fluid::Status status = coupled_ ? coupled_->step(options_.dt) : fluid_->step(options_.dt);
     lastStepMilliseconds_ = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     if (!status) return status;
     ++stepsTaken_;
-    measures_.sample(*world_, bounds_, stepsTaken_);
+    if (coupled_) {
+        measures_.sample(*fluid_, bounds_, stepsTaken_,
+                         [this](fluid::Vec2 p, float distance) { return nearBody(p, distance); });
+        lastInsideBodies_ = coupled_->countParticlesInside(0.1f * fluid_->spacing()) + countBehindSolidWalls();
+        maxInsideBodies_ = std::max(maxInsideBodies_, lastInsideBodies_);
+    } else {
+        measures_.sample(*fluid_, bounds_, stepsTaken_);
+    }
     afterStep();
     return status;
+}
+
+int Scene::bodyCount() const { return box2d_ ? countMovingBodies(*box2d_) : 0; }
+
+bool Scene::nearBody(fluid::Vec2 point, float distance) const {
+    return box2d_ && nearFixture(*box2d_, b2Vec2(point.x, point.y), distance);
 }
 
 int Scene::particleTarget() const {
@@ -70,6 +95,17 @@ fluid::Status Scene::createWorld(const fluid::WorldDef& def) {
     fluid::Result<std::unique_ptr<fluid::World>> result = fluid::World::create(def);
     if (!result) return result.status;
     world_ = std::move(result.value);
+    fluid_ = world_.get();
+    return fluid::Status::ok();
+}
+
+fluid::Status Scene::createCoupledWorld(const fluid::WorldDef& def) {
+    auto box2d = std::make_unique<b2World>(b2Vec2(0.0f, kGravity));
+    fluid::Result<std::unique_ptr<coupling::CoupledWorld>> result = coupling::CoupledWorld::create(box2d.get(), def);
+    if (!result) return result.status;
+    box2d_ = std::move(box2d);
+    coupled_ = std::move(result.value);
+    fluid_ = &coupled_->fluid();
     return fluid::Status::ok();
 }
 

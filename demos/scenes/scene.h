@@ -1,5 +1,6 @@
 // The scene interface shared by fluid-demo, the tests and the benchmarks: a scene builds its own
-// fluid::World from SceneOptions, declares its tank, and measures itself after every step.
+// fluid::World from SceneOptions (or a b2World with a coupled fluid world on it), declares its tank,
+// and measures itself after every step.
 #pragma once
 
 #include <memory>
@@ -10,6 +11,12 @@
 #include "scenes/run_measures.h"
 #include "scenes/scene_bounds.h"
 #include "scenes/scene_options.h"
+
+// Box2D and the coupling stay out of this header: a fluid-only user of the scenes sees no Box2D type.
+class b2World;
+namespace coupling {
+class CoupledWorld;
+}
 
 namespace scenes {
 
@@ -26,8 +33,15 @@ public:
     /// Frames a run lasts by default at options().dt.
     virtual int defaultSteps() const = 0;
 
-    fluid::World& world() { return *world_; }
-    const fluid::World& world() const { return *world_; }
+    /// The fluid: the scene's own world, or the coupled world's fluid in a scene with Box2D bodies.
+    fluid::World& world() { return *fluid_; }
+    const fluid::World& world() const { return *fluid_; }
+    /// The b2World the scene owns, or null for a fluid-only scene (e.g. for drawing its fixtures).
+    b2World* box2dWorld() { return box2d_.get(); }
+    const b2World* box2dWorld() const { return box2d_.get(); }
+    /// The coupled world stepping fluid and bodies together, or null for a fluid-only scene.
+    coupling::CoupledWorld* coupledWorld() { return coupled_.get(); }
+    const coupling::CoupledWorld* coupledWorld() const { return coupled_.get(); }
     const SceneBounds& bounds() const { return bounds_; }
     const SceneOptions& options() const { return options_; }
 
@@ -36,16 +50,29 @@ public:
     void planSteps(int steps);
     int plannedSteps() const { return measures_.plannedSteps(); }
 
-    /// Advances one frame: World::step(options().dt), then the shared measures and the scene's own
-    /// per-frame hook. Returns the library's status (the world is left as the library left it).
+    /// Advances one frame: the scene's beforeStep hook, World::step(options().dt) (CoupledWorld::step in a
+    /// scene with bodies), then the shared measures and the scene's own afterStep hook. Returns the
+    /// library's status (the world is left as the library left it).
     fluid::Status step();
-    /// Wall time of the last World::step call alone, without the measures [ms].
+    /// Wall time of the last World::step (or CoupledWorld::step) call alone, without hooks and measures [ms].
     double lastStepMilliseconds() const { return lastStepMilliseconds_; }
     /// Steps taken so far.
     int stepsTaken() const { return stepsTaken_; }
 
     /// The measures every scene takes the same way (escaped, max speed, finite, density error).
     const RunMeasures& measures() const { return measures_; }
+
+    /// Dynamic plus kinematic bodies of the scene's b2World (0 without one).
+    int bodyCount() const;
+    /// Particles inside bodies after the last step: CoupledWorld::countParticlesInside(0.1 spacing) plus
+    /// countBehindSolidWalls(); 0 without bodies.
+    int lastInsideBodies() const { return lastInsideBodies_; }
+    /// The most particles inside bodies after any step (fluid-demo's `inside_bodies`).
+    int maxInsideBodies() const { return maxInsideBodies_; }
+    /// Whether a point lies within `distance` [m] of a non-sensor fixture of the scene's b2World (or
+    /// inside one), by Box2D's own distance routine; false without a b2World. The density error leaves
+    /// such particles out (DESIGN.md, "Measures": interior = far from walls and bodies).
+    bool nearBody(fluid::Vec2 point, float distance) const;
 
     /// Writes the scene's own figures as one JSON object (the `metrics` of fluid-demo's summary).
     virtual void writeMetrics(JsonWriter& json) const = 0;
@@ -60,12 +87,17 @@ public:
     }
 
 protected:
-    explicit Scene(const SceneOptions& options) : options_(options) {}
+    explicit Scene(const SceneOptions& options);
 
     /// Creates the world and its particles, calls setBounds; called once by make().
     virtual fluid::Status build() = 0;
+    /// Called at the start of every frame, before the step: drive kinematic bodies, drain particles.
+    virtual void beforeStep() {}
     /// Called after every step, after the shared measures, to sample the scene's own figures.
     virtual void afterStep() {}
+    /// Particles behind a wall the scene declares solid (e.g. below a chain floor), counted toward
+    /// inside_bodies after every step; 0 unless a scene overrides it.
+    virtual int countBehindSolidWalls() const { return 0; }
 
     /// Particles to aim at: options().particles, or defaultParticles() when that is 0.
     int particleTarget() const;
@@ -77,13 +109,27 @@ protected:
     fluid::WorldDef worldDef(float spacing) const;
     /// Creates the scene's world; fails with the library's message.
     fluid::Status createWorld(const fluid::WorldDef& def);
+    /// Gravity of the b2World of a scene with bodies [m/s^2] (the coupled fluid takes it from there).
+    static constexpr float kGravity = -9.81f;
+    /// Creates the scene's b2World (gravity (0, kGravity)) and a coupling::CoupledWorld on it from def;
+    /// world() is then the coupled fluid and every frame calls CoupledWorld::step. Fails with the
+    /// library's message.
+    fluid::Status createCoupledWorld(const fluid::WorldDef& def);
+    /// The scene's b2World; only after createCoupledWorld succeeded.
+    b2World& box2d() { return *box2d_; }
+    const b2World& box2d() const { return *box2d_; }
     void setBounds(const SceneBounds& bounds) { bounds_ = bounds; }
 
 private:
     fluid::Status initialize();
 
     SceneOptions options_;
-    std::unique_ptr<fluid::World> world_;
+    std::unique_ptr<fluid::World> world_;                // fluid-only scenes
+    std::unique_ptr<b2World> box2d_;                     // scenes with bodies; outlives coupled_
+    std::unique_ptr<coupling::CoupledWorld> coupled_;    // (members are destroyed in reverse order)
+    fluid::World* fluid_ = nullptr;                      // world_ or coupled_->fluid()
+    int lastInsideBodies_ = 0;
+    int maxInsideBodies_ = 0;
     SceneBounds bounds_;
     RunMeasures measures_;
     int stepsTaken_ = 0;

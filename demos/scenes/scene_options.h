@@ -15,7 +15,7 @@ struct SceneOptions {
     int substeps = 0;
     /// Worker threads. Accepted and stored; the library has no threads yet.
     int threads = 1;
-    /// Number of rigid crates for scenes with bodies; -1 = the scene's default. Unused until bodies exist.
+    /// Number of rigid crates for scenes with crates (floating_crates), >= 0; -1 = the scene's default.
     int crates = -1;
     /// Name of a library preset ("fast", "balanced", "accurate"); empty = none. Stored; a no-op until presets exist.
     std::string preset;

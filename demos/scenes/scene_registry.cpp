@@ -2,7 +2,10 @@
 #include "scenes/scene_registry.h"
 
 #include "scenes/dam_break.h"
+#include "scenes/floating_crates.h"
 #include "scenes/pool_at_rest.h"
+#include "scenes/stirred_pool.h"
+#include "scenes/water_wheel.h"
 
 namespace scenes {
 
@@ -12,6 +15,13 @@ const std::vector<SceneInfo>& sceneList() {
          &Scene::make<DamBreak>},
         {"pool_at_rest", "2 m wide tank filled 1 m deep, settling; density error and hydrostatic pressure fit",
          &Scene::make<PoolAtRest>},
+        {"floating_crates",
+         "wide crates of density ratio 0.3-2 dropped into a tank 1 m deep (--crates N); Archimedes per crate",
+         &Scene::make<FloatingCrates>},
+        {"water_wheel", "paddle wheel on a revolute joint turned by a falling stream; its angular velocity",
+         &Scene::make<WaterWheel>},
+        {"stirred_pool", "kinematic paddle stirring a pool over a chain-shape floor; particles inside bodies",
+         &Scene::make<StirredPool>},
     };
     return list;
 }
