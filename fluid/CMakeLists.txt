@@ -2,6 +2,9 @@
 add_library(fluid
   src/world.cpp
   src/world_validation.cpp
+  src/world_objects.cpp
+  src/spring_store.cpp
+  src/passes/apply_springs.cpp
   src/particle_store.cpp
   src/neighbor_grid.cpp
   src/material_table.cpp

@@ -78,6 +78,12 @@ bool MaterialTable::anyViscous() const {
     return false;
 }
 
+bool MaterialTable::anyViscoelastic() const {
+    for (const MaterialDef& d : defs_)
+        if (d.springStiffness > 0.0f) return true;
+    return false;
+}
+
 bool MaterialTable::uniformMass() const {
     for (float m : mass)
         if (m != mass.front()) return false;

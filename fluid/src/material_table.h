@@ -43,6 +43,8 @@ public:
     bool setStepStiffness(float autoStiffness, float maxStiffness);
     /// True when some material has a nonzero viscosity (the viscosity pass must run).
     bool anyViscous() const;
+    /// True when some material forms viscoelastic springs.
+    bool anyViscoelastic() const;
     /// True when every material has the same particle mass (pair splits are one half each).
     bool uniformMass() const;
     /// Largest stiffness (1 + nr) k that a material would ask for with the given automatic value.

@@ -3,7 +3,8 @@
 
 namespace fluid {
 
-ParticleId ParticleStore::add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t col, std::uint64_t user) {
+ParticleId ParticleStore::add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t col, std::uint64_t user,
+                              std::int32_t objectId) {
     std::uint32_t s;
     if (!freeSlots_.empty()) {
         s = freeSlots_.back();
@@ -21,6 +22,7 @@ ParticleId ParticleStore::add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t 
     color.push_back(col);
     userData.push_back(user);
     slot.push_back(s);
+    object.push_back(objectId);
     return ParticleId{s, slotGeneration_[s]};
 }
 
@@ -40,6 +42,7 @@ void ParticleStore::permute(const std::vector<int>& order) {
     permuteColumn(color, scratchU32_, order);
     permuteColumn(userData, scratchU64_, order);
     permuteColumn(slot, scratchU32_, order);
+    permuteColumn(object, scratchI32_, order);
     for (int i = 0; i < size(); ++i) slotIndex_[slot[static_cast<std::size_t>(i)]] = i;
 }
 
@@ -60,6 +63,7 @@ void ParticleStore::removeMarked(const std::vector<std::uint8_t>& remove) {
         color[out] = color[i];
         userData[out] = userData[i];
         slot[out] = slot[i];
+        object[out] = object[i];
         slotIndex_[slot[i]] = static_cast<std::int32_t>(out);
         ++out;
     }
@@ -70,6 +74,7 @@ void ParticleStore::removeMarked(const std::vector<std::uint8_t>& remove) {
     color.resize(out);
     userData.resize(out);
     slot.resize(out);
+    object.resize(out);
 }
 
 int ParticleStore::indexOf(ParticleId id) const {

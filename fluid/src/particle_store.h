@@ -16,7 +16,8 @@ public:
     int size() const { return static_cast<int>(position.size()); }
 
     /// Appends one particle and returns its stable handle.
-    ParticleId add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t col, std::uint64_t user);
+    ParticleId add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t col, std::uint64_t user,
+                   std::int32_t objectId = -1);
 
     /// Reorders every column so that new index i holds old index order[i] (order is a permutation).
     void permute(const std::vector<int>& order);
@@ -26,6 +27,8 @@ public:
 
     /// Current index of a handle, -1 when destroyed.
     int indexOf(ParticleId id) const;
+    /// Current index of the particle holding a handle slot, -1 when that slot is free.
+    int indexOfSlot(std::uint32_t s) const { return slotIndex_[s]; }
     ParticleId idAt(int index) const;
 
     // Columns, all size() long. Positions are local floats [m], velocities [m/s].
@@ -36,6 +39,7 @@ public:
     std::vector<std::uint32_t> color;
     std::vector<std::uint64_t> userData;
     std::vector<std::uint32_t> slot;  ///< handle slot of each particle
+    std::vector<std::int32_t> object; ///< object id of each particle, -1 = none
 
 private:
     template <class T>
@@ -50,6 +54,7 @@ private:
     std::vector<MaterialId> scratchMaterial_;
     std::vector<std::uint32_t> scratchU32_;
     std::vector<std::uint64_t> scratchU64_;
+    std::vector<std::int32_t> scratchI32_;
 };
 
 }  // namespace fluid

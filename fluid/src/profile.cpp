@@ -11,6 +11,7 @@ const char* passName(Pass pass) {
         case Pass::grid: return "grid";
         case Pass::boundaries: return "boundaries";
         case Pass::viscosity: return "viscosity";
+        case Pass::springs: return "springs";
         case Pass::relaxation: return "relaxation";
         case Pass::friction: return "friction";
         case Pass::solids: return "solids";

@@ -15,6 +15,10 @@ constexpr float kReferenceGravity = 9.81f;
 // Shallowest column the automatic stiffness assumes, in interaction radii: thin films and splashes
 // still need enough stiffness to keep their particles apart.
 constexpr float kMinDepthInRadii = 4.0f;
+// Springs per particle of an object at the default radius (the lattice neighbours within h), and the
+// largest summed spring stiffness dt^2 sum k one Gauss-Seidel pass over them takes stably.
+constexpr double kSpringsPerParticle = 20.0;
+constexpr double kSpringLimit = 0.5;
 }  // namespace
 
 float SubstepPlanner::measureDepth(const ParticleStore& particles, Vec2 down, float spacing, float radius) {
@@ -43,7 +47,7 @@ float SubstepPlanner::measureDepth(const ParticleStore& particles, Vec2 down, fl
 
 SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& particles,
                                  const MaterialTable& materials, Vec2 gravity, float spacing, float radius,
-                                 float compressionC, float frameDt, float fastestSpeed) {
+                                 float compressionC, float frameDt, float fastestSpeed, float springStiffness) {
     SubstepPlan p;
     const float g = length(gravity);
     const Vec2 down = g > 1e-6f ? (1.0f / g) * gravity : Vec2{0.0f, -1.0f};
@@ -61,7 +65,11 @@ SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& p
         const float requested = materials.largestRequestedStiffness(p.autoStiffness);
         const double byStiffness =
             requested > 0.0f ? std::ceil(frameDt / std::sqrt(solver.stabilityLimit * radius / requested)) : 1.0;
-        const double wanted = std::max({1.0, bySpeed, byStiffness});
+        // Springs: a particle has about as many springs as lattice neighbours within h, swept in
+        // sequence; their summed dt^2 k must stay below kSpringLimit.
+        const double bySprings =
+            springStiffness > 0.0f ? std::ceil(frameDt * std::sqrt(kSpringsPerParticle * springStiffness / kSpringLimit)) : 1.0;
+        const double wanted = std::max({1.0, bySpeed, byStiffness, bySprings});
         p.substeps = static_cast<int>(std::min(wanted, double(solver.maxSubsteps)));
     }
     p.dt = frameDt / static_cast<float>(p.substeps);

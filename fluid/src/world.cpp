@@ -32,6 +32,7 @@ enum Feature : unsigned {
     kHasContainer = 1u << 3,
     kHasSolids = 1u << 4,
     kHasBoundaries = 1u << 5,  // container or solids
+    kHasSprings = 1u << 6,     // springs exist or a material forms them
 };
 
 struct PassEntry {
@@ -54,6 +55,7 @@ void runGrid(World::Impl& w, PassContext&) {
 }
 void runBoundaries(World::Impl& w, PassContext& ctx);
 void runViscosity(World::Impl& w, PassContext& ctx) { applyViscosity(ctx, w.viscosityScratch); }
+void runSprings(World::Impl& w, PassContext& ctx) { applySprings(ctx, w.springs, w.springScratch); }
 void runRelaxation(World::Impl& w, PassContext& ctx) {
     for (int k = 0; k < w.def.solver.relaxationIterations; ++k) relaxDoubleDensity(ctx, w.relaxationScratch);
 }
@@ -61,7 +63,7 @@ void runSolids(World::Impl& w, PassContext& ctx);
 void runContainer(World::Impl&, PassContext& ctx) { collideContainer(ctx); }
 void runFriction(World::Impl& w, PassContext& ctx) { w.boundaries.applyFriction(w.particles, w.materials, ctx.dt); }
 void runVelocity(World::Impl& w, PassContext& ctx) {
-    if (updateVelocities(ctx, w.nonFinite) > 0) w.particles.removeMarked(w.nonFinite);
+    if (updateVelocities(ctx, w.nonFinite) > 0) w.removeMarked(w.nonFinite);
 }
 
 // Algorithm 1 of Clavet et al. 2005, in order (springs and bodies join in later modules).
@@ -72,6 +74,7 @@ constexpr PassEntry kPipeline[] = {
     {Pass::grid, kNone, runGrid},
     {Pass::boundaries, kHasBoundaries, runBoundaries},
     {Pass::viscosity, kHasViscosity, runViscosity},
+    {Pass::springs, kHasSprings, runSprings},
     {Pass::relaxation, kNone, runRelaxation},
     {Pass::friction, kHasBoundaries, runFriction},
     {Pass::solids, kHasSolids, runSolids},
@@ -85,6 +88,7 @@ unsigned sceneFeatures(const World::Impl& w) {
         if (n.alive) f |= kHasNozzles;
     if (w.def.gravity.x != 0.0f || w.def.gravity.y != 0.0f) f |= kHasGravity;
     if (w.materials.anyViscous()) f |= kHasViscosity;
+    if (!w.springs.empty() || w.materials.anyViscoelastic()) f |= kHasSprings;
     if (w.def.container.enabled) f |= kHasContainer | kHasBoundaries;
     return f;
 }
@@ -250,7 +254,7 @@ Status World::destroyParticle(ParticleId id) {
     if (index < 0) return Status::error("destroyParticle: the particle does not exist (destroyed already?)");
     std::vector<std::uint8_t> remove(static_cast<std::size_t>(particleCount()), 0);
     remove[static_cast<std::size_t>(index)] = 1;
-    impl_->particles.removeMarked(remove);
+    impl_->removeMarked(remove);
     return Status::ok();
 }
 
@@ -265,7 +269,7 @@ int World::destroyParticlesInBox(const Aabb& box) {
             ++count;
         }
     }
-    if (count > 0) impl_->particles.removeMarked(remove);
+    if (count > 0) impl_->removeMarked(remove);
     return count;
 }
 
@@ -321,8 +325,11 @@ Status World::step(float dt, SolidHooks* hooks) {
         }
     }
     w.hooks = hooks;
+    float springStiffness = w.springs.maxStiffness();
+    for (int m = 0; m < w.materials.size(); ++m)
+        springStiffness = std::max(springStiffness, w.materials.def(m).springStiffness);
     const SubstepPlan plan = w.planner.plan(w.def.solver, w.particles, w.materials, w.def.gravity, w.spacing,
-                                            w.radius, w.compressionC, dt, fastest);
+                                            w.radius, w.compressionC, dt, fastest, springStiffness);
     prof.stiffnessCapped = w.materials.setStepStiffness(plan.autoStiffness, plan.maxStiffness);
     prof.substeps = plan.substeps;
     prof.substepDt = plan.dt;

@@ -12,7 +12,9 @@
 #include "neighbor_grid.h"
 #include "nozzle.h"
 #include "particle_store.h"
+#include "passes/apply_springs.h"
 #include "passes/apply_viscosity.h"
+#include "spring_store.h"
 #include "passes/relax_double_density.h"
 #include "substep_planner.h"
 
@@ -31,6 +33,15 @@ struct World::Impl {
     SubstepPlanner planner;
     StepProfile profile;
     double time = 0.0;
+    SpringStore springs;
+    /// An object's record: alive until destroyObject, and its particles' rest shape (by handle).
+    struct ObjectRecord {
+        bool alive = true;
+        ObjectKind kind = ObjectKind::elastic;
+        std::vector<ParticleId> ids;
+        std::vector<Vec2> rest;
+    };
+    std::vector<ObjectRecord> objects;
     BoundaryKernel boundaryKernel;
     BoundarySamples boundaries;
     SolidHooks* hooks = nullptr;  // set for the duration of a step(dt, hooks) call
@@ -38,9 +49,17 @@ struct World::Impl {
 
     // Scratch, one per pass that needs it.
     ViscosityScratch viscosityScratch;
+    SpringScratch springScratch;
     RelaxationScratch relaxationScratch;
     std::vector<std::uint8_t> nonFinite;  // velocity pass: particles to drop
     std::vector<Vec2> fillSites;          // creation calls: lattice sites
+
+    /// Removes the marked particles and every spring that loses an end (all removals go here, so no
+    /// spring can point at a recycled handle slot).
+    void removeMarked(const std::vector<std::uint8_t>& remove) {
+        particles.removeMarked(remove);
+        springs.removeDangling(particles);
+    }
 };
 
 }  // namespace fluid

@@ -106,7 +106,14 @@ Status validateMaterialDef(const MaterialDef& d) {
         .nonNegative("MaterialDef.restitution", d.restitution)
         .rule(!(d.restitution > 1.0f), "MaterialDef.restitution must be <= 1 (got " + describe(d.restitution) + ")")
         .nonNegative("MaterialDef.stickiness", d.stickiness)
-        .nonNegative("MaterialDef.stickDistance", d.stickDistance);
+        .nonNegative("MaterialDef.stickDistance", d.stickDistance)
+        .nonNegative("MaterialDef.springStiffness", d.springStiffness)
+        .nonNegative("MaterialDef.yieldRatio", d.yieldRatio)
+        .below("MaterialDef.yieldRatio", d.yieldRatio, 1.0)
+        .nonNegative("MaterialDef.plasticity", d.plasticity)
+        .finite("MaterialDef.yieldRatioCompression", d.yieldRatioCompression)
+        .below("MaterialDef.yieldRatioCompression", d.yieldRatioCompression, 1.0)
+        .finite("MaterialDef.plasticityCompression", d.plasticityCompression);
     return c.status();
 }
 
@@ -140,6 +147,21 @@ Status validateNozzleDef(const NozzleDef& d, int materialCount, float spacing) {
         .rule(!std::isnan(d.stopTime) && d.stopTime >= d.startTime,
               "NozzleDef.stopTime must be >= startTime (got " + describe(d.stopTime) + ")");
     material(c, "NozzleDef.material", d.material, materialCount);
+    return c.status();
+}
+
+Status validateObjectDef(const ObjectDef& d, int materialCount) {
+    Checker c;
+    c.nonNegative("ObjectDef.stiffness", d.stiffness)
+        .nonNegative("ObjectDef.yieldRatio", d.yieldRatio)
+        .below("ObjectDef.yieldRatio", d.yieldRatio, 1.0)
+        .nonNegative("ObjectDef.plasticity", d.plasticity)
+        .nonNegative("ObjectDef.breakRatio", d.breakRatio)
+        .rule(d.breakRatio == 0.0f || d.breakRatio > 1.0f,
+              "ObjectDef.breakRatio must be 0 (never) or > 1 (got " + describe(d.breakRatio) + ")")
+        .finite("ObjectDef.velocity.x", d.velocity.x)
+        .finite("ObjectDef.velocity.y", d.velocity.y);
+    material(c, "ObjectDef.material", d.material, materialCount);
     return c.status();
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fluid/material_def.h"
+#include "fluid/object_def.h"
 #include "fluid/status.h"
 #include "fluid/world.h"
 #include "fluid/world_def.h"
@@ -15,5 +16,6 @@ Status validateParticleDef(const ParticleDef& def, int materialCount);
 Status validateFillDef(const FillDef& def, int materialCount);
 Status validateNozzleDef(const NozzleDef& def, int materialCount, float spacing);
 Status validateFrameDt(float dt);
+Status validateObjectDef(const ObjectDef& def, int materialCount);
 
 }  // namespace fluid

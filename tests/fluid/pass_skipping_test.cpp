@@ -27,6 +27,7 @@ TEST_CASE("no viscosity, no container, no gravity, no nozzle: those passes are s
     CHECK(p[Pass::relaxation].runs == p.substeps);
     CHECK(p[Pass::grid].runs == p.substeps);
     CHECK(p[Pass::boundaries].runs == 0);
+    CHECK(p[Pass::springs].runs == 0);
     CHECK(p[Pass::friction].runs == 0);
     CHECK(p.passesRun == 4);  // predict, grid, relaxation, velocity
 }
@@ -49,6 +50,7 @@ TEST_CASE("each feature switches its pass on", "[fluid][profile]") {
         INFO(passName(pass));
         CHECK(p[pass].runs == p.substeps);
     }
-    CHECK(p[Pass::solids].runs == 0);  // needs SolidHooks: the coupling tests cover it
-    CHECK(p.passesRun == kPassCount - 1);
+    CHECK(p[Pass::solids].runs == 0);   // needs SolidHooks: the coupling tests cover it
+    CHECK(p[Pass::springs].runs == 0);  // needs springs: the spring tests cover it
+    CHECK(p.passesRun == kPassCount - 2);
 }

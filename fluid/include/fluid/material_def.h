@@ -38,6 +38,18 @@ struct MaterialDef {
     /// interpenetrating. Pair: arithmetic mean of the two materials.
     float viscosityBeta = 0.0f;
 
+    /// Viscoelastic springs (Clavet §5.2, Algorithm 4): stiffness k_spring of the springs that form
+    /// between neighbouring particles of this material (and of the same object, or none) [1/s^2];
+    /// 0 = no springs (a plain fluid). Goo and slime use it.
+    float springStiffness = 0.0f;
+    /// Yield ratio gamma of viscoelastic springs in stretch [-], in [0, 1).
+    float yieldRatio = 0.1f;
+    /// Plasticity alpha of viscoelastic springs in stretch [1/s].
+    float plasticity = 0.3f;
+    /// Yield ratio and plasticity in compression; a negative value = the stretch value.
+    float yieldRatioCompression = -1.0f;
+    float plasticityCompression = -1.0f;
+
     /// Coulomb friction coefficient against container walls [-]; combined with the container's as
     /// sqrt(a * b), as Box2D mixes fixture friction.
     float friction = 1.0f;

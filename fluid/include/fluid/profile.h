@@ -12,6 +12,7 @@ enum class Pass : int {
     grid,        ///< counting-sort particles into the neighbour grid (reorders particles)
     boundaries,  ///< find walls and solids within reach of particles (boundary density)
     viscosity,   ///< pairwise viscosity impulses (Clavet §5.3)
+    springs,     ///< spring creation, plasticity and displacements (Clavet §5.1, §5.2)
     relaxation,  ///< double density relaxation (Clavet §4)
     friction,    ///< Coulomb friction of walls and solids, from the relaxation's boundary push
     solids,      ///< collision with rigid bodies through SolidHooks (Clavet §6), then their impulses

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fluid/material_def.h"
+#include "fluid/object_def.h"
 #include "fluid/math.h"
 #include "fluid/profile.h"
 #include "fluid/solid_hooks.h"
@@ -98,6 +99,23 @@ public:
     Status destroyParticle(ParticleId id);
     /// Destroys every particle whose position lies inside the box; returns how many.
     int destroyParticlesInBox(const Aabb& box);
+
+    /// Creates an elastic or plastic object filling a box, a circle or a convex polygon (see ObjectDef):
+    /// fails on bad fields, or when the shape holds fewer than 3 particles.
+    Result<ObjectId> createObjectBox(const Aabb& box, const ObjectDef& def);
+    Result<ObjectId> createObjectCircle(Vec2 center, float radius, const ObjectDef& def);
+    Result<ObjectId> createObjectPolygon(const Vec2* vertices, int vertexCount, const ObjectDef& def);
+    /// Particle count, spring count, centre of mass and velocity of an object.
+    Result<ObjectInfo> objectInfo(ObjectId id) const;
+    /// Destroys an object with its particles and springs.
+    Status destroyObject(ObjectId id);
+    /// Column of object ids (-1 for particles of no object).
+    const ObjectId* objects() const;
+    /// Number of springs (object springs and viscoelastic springs).
+    int springCount() const;
+    /// Initial positions of an object's particles at creation, by handle, for shape-recovery measures:
+    /// fills ids and restPositions with the object's particles that still exist.
+    Status objectRestShape(ObjectId id, std::vector<ParticleId>& ids, std::vector<Vec2>& restPositions) const;
 
     /// Adds a nozzle (see NozzleDef).
     Result<NozzleId> createNozzle(const NozzleDef& def);
