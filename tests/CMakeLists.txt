@@ -29,6 +29,7 @@ add_executable(coupling-tests
   coupling/momentum_test.cpp
   coupling/contact_test.cpp
   coupling/world_test.cpp
+  coupling/springs_coupling_test.cpp
 )
 target_link_libraries(coupling-tests PRIVATE coupling Catch2::Catch2)
 target_include_directories(coupling-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
