@@ -9,7 +9,7 @@ namespace fluid {
 LatticeSums computeLatticeSums(float radiusOverSpacing) {
     LatticeSums s;
     const int reach = static_cast<int>(std::ceil(radiusOverSpacing));
-    double d = 0, dn = 0, a = 0, b = 0;
+    double d = 0, dn = 0, a = 0, b = 0, e = 0;
     for (int i = -reach; i <= reach; ++i) {
         for (int j = -reach; j <= reach; ++j) {
             if (i == 0 && j == 0) continue;
@@ -20,12 +20,15 @@ LatticeSums computeLatticeSums(float radiusOverSpacing) {
             dn += u * u * u;
             a += u * q;
             b += u * u * q;
+            const double r2 = double(i * i + j * j), c2 = double(i * i) / r2;
+            e += 0.5 * r2 * c2 * c2;
         }
     }
     s.density = static_cast<float>(d);
     s.nearDensity = static_cast<float>(dn);
     s.pressureMoment = static_cast<float>(a);
     s.nearPressureMoment = static_cast<float>(b);
+    s.springModulus = static_cast<float>(e);
     return s;
 }
 

@@ -15,6 +15,9 @@ struct LatticeSums {
     float nearDensity = 0.0f;  ///< sum (1 - q)^3: near-density at rest
     float pressureMoment = 0.0f;      ///< sum (1 - q) q: virial weight of pressure
     float nearPressureMoment = 0.0f;  ///< sum (1 - q)^2 q: virial weight of near-pressure
+    /// Springs of stiffness k between all lattice neighbours within h give a modulus over density
+    /// E / rho = k s^2 C with C = (1/2) sum (r/s)^2 cos^4(theta) (uniaxial strain) [-].
+    float springModulus = 0.0f;
 };
 
 /// Computes the lattice sums for an interaction radius of radiusOverSpacing spacings.

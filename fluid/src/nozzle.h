@@ -7,6 +7,7 @@
 
 namespace fluid {
 
+class NeighborGrid;
 class ParticleStore;
 
 struct Nozzle {
@@ -16,8 +17,14 @@ struct Nozzle {
     bool alive = true;
 
     /// Spawns the rows this substep's advance completes; positions are placed where the row would
-    /// be after its share of the substep, so rows stay one spacing apart.
-    void emit(ParticleStore& particles, float spacing, std::uint32_t color, double time, float dt);
+    /// be after its share of the substep, so rows stay one spacing apart. A spot with a particle
+    /// closer than half a spacing (fluid piled up at the mouth) is skipped: spawning on top of it would
+    /// kick both apart. grid: the last substep's grid over the particles (may be stale by a substep).
+    void emit(ParticleStore& particles, const NeighborGrid& grid, float spacing, std::uint32_t color, double time,
+              float dt);
+
+private:
+    std::vector<int> nearby_;  // scratch: particles near the mouth
 };
 
 }  // namespace fluid

@@ -74,6 +74,7 @@ SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& p
     }
     p.dt = frameDt / static_cast<float>(p.substeps);
     p.maxStiffness = solver.stabilityLimit * radius / (p.dt * p.dt);
+    p.maxSpringStiffness = static_cast<float>(kSpringLimit / (kSpringsPerParticle * double(p.dt) * p.dt));
     return p;
 }
 

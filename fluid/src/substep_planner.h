@@ -26,6 +26,7 @@ struct SubstepPlan {
     float depth = 0.0f;          ///< deepest fluid column [m]
     float autoStiffness = 0.0f;  ///< k for materials with stiffness 0 [m/s^2]
     float maxStiffness = 0.0f;   ///< stability cap on (1 + nr) k at this dt [m/s^2]
+    float maxSpringStiffness = 0.0f;  ///< stability cap on a spring's k_spring at this dt [1/s^2]
 };
 
 class SubstepPlanner {

@@ -44,7 +44,7 @@ struct PassEntry {
 void runEmit(World::Impl& w, PassContext& ctx) {
     for (Nozzle& n : w.nozzles) {
         const std::uint32_t color = w.materials.def(n.def.material).color;
-        n.emit(w.particles, w.spacing, color, w.time, ctx.dt);
+        n.emit(w.particles, w.grid, w.spacing, color, w.time, ctx.dt);
     }
 }
 void runGravity(World::Impl&, PassContext& ctx) { applyGravity(ctx); }
@@ -146,6 +146,7 @@ Result<std::unique_ptr<World>> World::create(const WorldDef& def) {
     impl->radius = def.interactionRadius > 0.0f ? def.interactionRadius : kDefaultRadiusFactor * def.particleSpacing;
     impl->lattice = computeLatticeSums(impl->radius / impl->spacing);
     impl->compressionC = compressionConstant(impl->lattice);
+    impl->springScale = 1.0f / (impl->lattice.springModulus * impl->spacing * impl->spacing);
     impl->boundaryKernel.build(impl->spacing, impl->radius);
     r.value.reset(new World(std::move(impl)));
     return r;
@@ -327,10 +328,11 @@ Status World::step(float dt, SolidHooks* hooks) {
     w.hooks = hooks;
     float springStiffness = w.springs.maxStiffness();
     for (int m = 0; m < w.materials.size(); ++m)
-        springStiffness = std::max(springStiffness, w.materials.def(m).springStiffness);
+        springStiffness = std::max(springStiffness, w.materials.def(m).springStiffness * w.springScale);
     const SubstepPlan plan = w.planner.plan(w.def.solver, w.particles, w.materials, w.def.gravity, w.spacing,
                                             w.radius, w.compressionC, dt, fastest, springStiffness);
-    prof.stiffnessCapped = w.materials.setStepStiffness(plan.autoStiffness, plan.maxStiffness);
+    prof.stiffnessCapped = w.materials.setStepStiffness(plan.autoStiffness, plan.maxStiffness) ||
+                           springStiffness > plan.maxSpringStiffness;
     prof.substeps = plan.substeps;
     prof.substepDt = plan.dt;
     prof.fluidDepth = plan.depth;
@@ -341,7 +343,8 @@ Status World::step(float dt, SolidHooks* hooks) {
         w.boundaries.clear();
         PassContext ctx{w.particles, w.grid,    w.materials,     w.def,
                         plan.dt,     w.radius,  w.spacing,       &w.boundaries,
-                        &w.boundaryKernel};
+                        &w.boundaryKernel, w.springScale, plan.maxSpringStiffness,
+                        w.lattice.nearPressureMoment / w.lattice.pressureMoment};
         for (const PassEntry& e : kPipeline) {
             if ((e.requires & features) != e.requires) continue;
             const int before = w.particles.size();

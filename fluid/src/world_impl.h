@@ -26,6 +26,7 @@ struct World::Impl {
     float radius = 0.0f;
     LatticeSums lattice;
     float compressionC = 0.0f;
+    float springScale = 0.0f;  ///< k_spring [1/s^2] per unit of modulus over density [m^2/s^2]
     MaterialTable materials;
     ParticleStore particles;
     NeighborGrid grid;

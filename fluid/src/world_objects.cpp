@@ -52,7 +52,8 @@ Result<ObjectId> createObject(World::Impl& w, const std::vector<Vec2>& sites, co
                 const int i = order[a], j = order[c];
                 if (i >= j) continue;
                 const float d = length(sites[j] - sites[i]);
-                if (d < w.radius) w.springs.add(slots[i], slots[j], d, def.stiffness, kind, plasticity, def.breakRatio, id);
+                if (d < w.radius)
+                    w.springs.add(slots[i], slots[j], d, def.stiffness * w.springScale, kind, plasticity, def.breakRatio, id);
             }
     }
     w.objects.push_back(std::move(record));

@@ -76,7 +76,7 @@ TEST_CASE("plastic rest length follows Algorithm 4 on hand-worked cases", "[flui
 TEST_CASE("spring displacements are symmetric: a jelly's momentum is conserved in zero gravity", "[fluid][springs]") {
     auto w = testing::makeWorld(zeroGravity());
     ObjectDef jelly;
-    jelly.stiffness = 3000.0f;
+    jelly.stiffness = 15.0f;
     const ObjectId id = w->createObjectBox(Aabb{{0, 0}, {0.3f, 0.2f}}, jelly).value;
     REQUIRE(w->objectInfo(id).value.springCount > 0);
     std::mt19937 rng(11);
@@ -98,7 +98,7 @@ TEST_CASE("an elastic jelly dropped on the floor settles back to its shape", "[f
     def.container.box = Aabb{{0, 0}, {2, 2}};
     auto w = testing::makeWorld(def);
     ObjectDef jelly;
-    jelly.stiffness = 5000.0f;
+    jelly.stiffness = 25.0f;  // m^2/s^2: sags by a strain of about g 0.3 m / 50 = 6% under its weight
     const float size = 0.3f;
     const ObjectId id = w->createObjectBox(Aabb{{0.85f, 0.6f}, {0.85f + size, 0.6f + size}}, jelly).value;
     double worstWhileBouncing = 0.0;
@@ -116,7 +116,7 @@ TEST_CASE("an elastic jelly dropped on the floor settles back to its shape", "[f
 TEST_CASE("viscoelastic springs form between neighbours and go once their rest length passes h", "[fluid][springs]") {
     auto w = testing::makeWorld(zeroGravity());
     MaterialDef goo;
-    goo.springStiffness = 300.0f;
+    goo.springStiffness = 1.5f;
     goo.yieldRatio = 0.1f;
     goo.plasticity = 2.0f;
     const MaterialId gooId = w->createMaterial(goo).value;
@@ -147,7 +147,7 @@ TEST_CASE("viscoelastic springs form between neighbours and go once their rest l
 TEST_CASE("a tearable jelly pulled apart breaks its springs and the pieces separate", "[fluid][springs]") {
     auto w = testing::makeWorld(zeroGravity());
     ObjectDef jelly;
-    jelly.stiffness = 2000.0f;
+    jelly.stiffness = 10.0f;
     jelly.breakRatio = 1.3f;
     const ObjectId id = w->createObjectBox(Aabb{{0, 0}, {0.6f, 0.1f}}, jelly).value;
     const int springs0 = w->objectInfo(id).value.springCount;
@@ -226,7 +226,7 @@ TEST_CASE("bad spring input is rejected and changes nothing", "[fluid][springs][
     MaterialDef goo;
     goo.springStiffness = -3.0f;
     CHECK_FALSE(w->createMaterial(goo));
-    goo.springStiffness = 100.0f;
+    goo.springStiffness = 1.0f;
     goo.yieldRatio = 1.5f;
     CHECK_FALSE(w->createMaterial(goo));
     goo.yieldRatio = 0.1f;

@@ -38,9 +38,10 @@ struct MaterialDef {
     /// interpenetrating. Pair: arithmetic mean of the two materials.
     float viscosityBeta = 0.0f;
 
-    /// Viscoelastic springs (Clavet §5.2, Algorithm 4): stiffness k_spring of the springs that form
-    /// between neighbouring particles of this material (and of the same object, or none) [1/s^2];
-    /// 0 = no springs (a plain fluid). Goo and slime use it.
+    /// Viscoelastic springs (Clavet §5.2, Algorithm 4): stiffness of the springs that form between
+    /// neighbouring particles of this material (and of the same object, or none), as a modulus over
+    /// density [m^2/s^2] like ObjectDef::stiffness (resolution-independent); 0 = no springs (a plain
+    /// fluid). Goo and slime use it.
     float springStiffness = 0.0f;
     /// Yield ratio gamma of viscoelastic springs in stretch [-], in [0, 1).
     float yieldRatio = 0.1f;

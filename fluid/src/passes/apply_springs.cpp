@@ -11,6 +11,7 @@
 // order (Gauss-Seidel), so the result is deterministic.
 #include "apply_springs.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "material_table.h"
@@ -52,7 +53,7 @@ void formViscoelasticSprings(PassContext& ctx, SpringStore& springs, CellBuffer&
                 const float dx = cell.x[c] - cell.x[ci], dy = cell.y[c] - cell.y[ci];
                 if (dx * dx + dy * dy >= h2) continue;
                 if (springs.findViscoelastic(p.slot[a], p.slot[j]) >= 0) continue;
-                springs.add(p.slot[a], p.slot[j], ctx.radius, def.springStiffness, SpringKind::viscoelastic,
+                springs.add(p.slot[a], p.slot[j], ctx.radius, def.springStiffness * ctx.springScale, SpringKind::viscoelastic,
                             materialPlasticity(def), 0.0f, p.object[a]);
             }
         }
@@ -85,7 +86,9 @@ void applySprings(PassContext& ctx, SpringStore& springs, SpringScratch& scratch
         }
         if (r < 1e-6f * h) continue;  // no direction
         const float factor = kind == SpringKind::viscoelastic ? 1.0f - rest / h : 1.0f;
-        const float magnitude = dt2 * springs.stiffness[k] * factor * (rest - r);
+        // Stiffer than the substep takes: capped (the profile reports it), softer but stable.
+        const float kSpring = std::min(springs.stiffness[k], ctx.springCap);
+        const float magnitude = dt2 * kSpring * factor * (rest - r);
         const float massA = mt.mass[p.material[a]], massB = mt.mass[p.material[b]];
         const float shareB = massA / (massA + massB);
         const Vec2 push = (magnitude / r) * d;  // along r_hat from a to b

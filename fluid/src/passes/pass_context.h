@@ -22,6 +22,9 @@ struct PassContext {
     float spacing = 0.0f;   ///< particle spacing [m]
     BoundarySamples* boundaries = nullptr;       ///< walls and solids near particles (may be empty)
     const BoundaryKernel* boundaryKernel = nullptr;
+    float springScale = 0.0f;      ///< k_spring per unit of material springStiffness [1/(m^2)]
+    float springCap = 0.0f;        ///< largest k_spring a substep of this length takes stably [1/s^2]
+    float nearToPressure = 0.0f;   ///< lattice B / A: weight of PNear in the virial pressure P + (B/A) PNear
 };
 
 }  // namespace fluid

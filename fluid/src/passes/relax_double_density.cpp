@@ -12,7 +12,8 @@
 // solids count as fluid at rest (BoundarySample, BoundaryKernel): they add density to the particles
 // near them and push them away with the particle's own pressure, only ever repelling; the push's
 // momentum is recorded in the sample for the solid's reaction. The paper has no boundary density,
-// which leaves particles next to walls short of neighbours (low density, wrong pressure).
+// which leaves particles next to walls short of neighbours (low density, wrong pressure); (4) particles
+// of elastic and plastic objects never pull on their neighbours (no surface tension in a solid).
 #include "relax_double_density.h"
 
 #include <cmath>
@@ -95,8 +96,11 @@ void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
             }
         }
         const MaterialId m = p.material[a];
-        const float pressure = mt.stiffness[m] * (rho - mt.pressureRest[m]);
         const float nearPressure = mt.nearStiffness[m] * rhoNear;
+        float pressure = mt.stiffness[m] * (rho - mt.pressureRest[m]);
+        // An object's particles never pull (virial pressure P + (B/A) PNear >= 0): its springs hold
+        // its shape, and surface tension would squeeze it out of its rest shape.
+        if (p.object[a] >= 0) pressure = maxOf(pressure, -ctx.nearToPressure * nearPressure);
         const float massI = kUniformMass ? 0.0f : mt.mass[m];
         float sx = 0.0f, sy = 0.0f;
         for (int c = 0; c < n; ++c) {
