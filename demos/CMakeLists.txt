@@ -22,6 +22,10 @@ add_library(scenes STATIC
   scenes/floating_crates.cpp
   scenes/water_wheel.cpp
   scenes/stirred_pool.cpp
+  scenes/shape_recovery.cpp
+  scenes/jelly_drop.cpp
+  scenes/dough_press.cpp
+  scenes/goo_pour.cpp
 )
 target_include_directories(scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scenes PUBLIC fluid::fluid coupling box2d::box2d)

@@ -22,7 +22,7 @@ std::string jsonReport(const scenes::Scene& scene, const DemoOptions& options, c
     json.key("scene").string(scene.name());
     json.key("particles").integer(scene.world().particleCount());
     json.key("bodies").integer(scene.bodyCount());  // dynamic and kinematic Box2D bodies
-    json.key("springs").integer(0);  // no springs yet
+    json.key("springs").integer(scene.world().springCount());
     json.key("steps").integer(stats.steps());
     json.key("dt").number(scene.options().dt);
     json.key("substeps").integer(stats.lastSubsteps());
@@ -55,11 +55,12 @@ std::string textReport(const scenes::Scene& scene, const DemoOptions& options, c
                   "scene %s: %d particles, %d steps of %.6g s, threads %d\n"
                   "  %.3f ms/step (median after warm-up), substeps last %d / max %d / mean %.2f, %.1f ns per particle-substep\n"
                   "  finite %s, escaped %d (max over steps), max speed %.3f m/s, mean interior density error %.4f\n"
-                  "  bodies %d, inside bodies %d (max over steps)\n",
+                  "  bodies %d, inside bodies %d (max over steps), springs %d\n",
                   scene.name(), scene.world().particleCount(), stats.steps(), double(scene.options().dt),
                   options.threads, stats.medianMilliseconds(), stats.lastSubsteps(), stats.maxSubsteps(),
                   stats.meanSubsteps(), nsPerParticleSubstep(scene, stats), m.finite() ? "yes" : "NO",
-                  m.maxEscaped(), m.maxSpeed(), m.densityError().mean, scene.bodyCount(), scene.maxInsideBodies());
+                  m.maxEscaped(), m.maxSpeed(), m.densityError().mean, scene.bodyCount(), scene.maxInsideBodies(),
+                  scene.world().springCount());
     std::string text = buffer;
     scenes::JsonWriter metrics;
     scene.writeMetrics(metrics);

@@ -2,7 +2,10 @@
 #include "scenes/scene_registry.h"
 
 #include "scenes/dam_break.h"
+#include "scenes/dough_press.h"
 #include "scenes/floating_crates.h"
+#include "scenes/goo_pour.h"
+#include "scenes/jelly_drop.h"
 #include "scenes/pool_at_rest.h"
 #include "scenes/stirred_pool.h"
 #include "scenes/water_wheel.h"
@@ -22,6 +25,15 @@ const std::vector<SceneInfo>& sceneList() {
          &Scene::make<WaterWheel>},
         {"stirred_pool", "kinematic paddle stirring a pool over a chain-shape floor; particles inside bodies",
          &Scene::make<StirredPool>},
+        {"jelly_drop",
+         "elastic jelly blocks of stiffness 1000, 3000, 10000 1/s^2 dropped onto a wedge, a circle and a box; "
+         "shape recovery error per block",
+         &Scene::make<JellyDrop>},
+        {"dough_press",
+         "kinematic presses dent a plastic dough block and an elastic control block, then lift; retained dent",
+         &Scene::make<DoughPress>},
+        {"goo_pour", "viscoelastic goo poured from a nozzle onto a 30 degree slope; spring count over time",
+         &Scene::make<GooPour>},
     };
     return list;
 }
