@@ -56,6 +56,8 @@ std::string helpText() {
         "                    with the outlines of the scene's Box2D fixtures\n"
         "  --every N         with --frames: an image every N steps, N >= 1 (default 1)\n"
         "  --preset NAME     fast, balanced or accurate (accepted; a no-op until the library has presets)\n"
+        "  --no-springs      build the scene's spring objects as plain fluid (same particles), to\n"
+        "                    measure what springs cost\n"
         "  --json            print one JSON object with the run's figures as the last line on stdout\n"
         "  --help            print this text and exit\n"
         "\n"
@@ -95,7 +97,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
         const bool takesValue = flag == "--scene" || flag == "--steps" || flag == "--dt" ||
                                 flag == "--substeps" || flag == "--particles" || flag == "--threads" ||
                                 flag == "--crates" || flag == "--frames" || flag == "--every" || flag == "--preset";
-        const bool isSwitch = flag == "--help" || flag == "-h" || flag == "--list" || flag == "--json";
+        const bool isSwitch =
+            flag == "--help" || flag == "-h" || flag == "--list" || flag == "--json" || flag == "--no-springs";
         if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
         if (isSwitch && hasInlineValue) return fail(flag + " takes no value");
         if (takesValue && !hasInlineValue) {
@@ -107,6 +110,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
             o.help = true;
         } else if (flag == "--list") {
             o.list = true;
+        } else if (flag == "--no-springs") {
+            o.noSprings = true;
         } else if (flag == "--json") {
             o.json = true;
         } else if (flag == "--scene") {

@@ -17,6 +17,7 @@ struct DemoOptions {
     int particles = 0;     ///< 0 = the scene's default
     int threads = 1;
     int crates = -1;       ///< crates of scenes with crates; -1 = the scene's default
+    bool noSprings = false;  ///< --no-springs: spring objects become plain fluid
     std::string framesDir; ///< empty = no images
     int every = 1;         ///< write an image every N steps
     std::string preset;    ///< "fast", "balanced" or "accurate"; stored, a no-op until presets exist

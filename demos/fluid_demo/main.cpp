@@ -23,6 +23,7 @@ scenes::SceneOptions sceneOptions(const fluid_demo::DemoOptions& o) {
     s.substeps = o.substeps;
     s.threads = o.threads;
     s.crates = o.crates;
+    s.noSprings = o.noSprings;
     s.preset = o.preset;
     return s;
 }

@@ -90,8 +90,16 @@ fluid::Status JellyDrop::build() {
         object.material = jelly.value;
         object.stiffness = stiffness(k);
         object.color = colors[k];
-        fluid::Result<fluid::ObjectId> created = world().createObjectBox(
-            {{x - 0.5f * kBlockSize, bottom}, {x + 0.5f * kBlockSize, bottom + kBlockSize}}, object);
+        const fluid::Aabb box{{x - 0.5f * kBlockSize, bottom}, {x + 0.5f * kBlockSize, bottom + kBlockSize}};
+        if (options().noSprings) {  // the same particles as plain fluid: what springs cost
+            fluid::FillDef fill;
+            fill.material = jelly.value;
+            fill.color = colors[k];
+            fluid::Result<int> filled = world().fillBox(box, fill);
+            if (!filled) return filled.status;
+            continue;
+        }
+        fluid::Result<fluid::ObjectId> created = world().createObjectBox(box, object);
         if (!created) return created.status;
         Block block;
         block.object = created.value;

@@ -17,6 +17,8 @@ struct SceneOptions {
     int threads = 1;
     /// Number of rigid crates for scenes with crates (floating_crates), >= 0; -1 = the scene's default.
     int crates = -1;
+    /// Build spring objects as plain fluid (same particles, no springs), to measure what springs cost.
+    bool noSprings = false;
     /// Name of a library preset ("fast", "balanced", "accurate"); empty = none. Stored; a no-op until presets exist.
     std::string preset;
 };
