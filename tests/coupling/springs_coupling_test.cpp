@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "coupling_scenes.h"
 
@@ -85,4 +86,31 @@ TEST_CASE("a crate rests on a jelly block without sinking into it", "[coupling][
     CHECK(crateBottom > top);                         // on top of it, not inside
     CHECK(crateBottom - top < 0.05f);                 // resting on it, not floating above
     CHECK(std::fabs(crate->GetLinearVelocity().y) < 0.05f);
+}
+
+TEST_CASE("two bodies pulling a tearable jelly apart break its springs and the pieces separate",
+          "[coupling][springs]") {
+    testing::CoupledScene s = testing::makeCoupled(0.02f, b2Vec2(0.0f, 0.0f));
+    s.box2d->SetGravity(b2Vec2(0.0f, 0.0f));
+    fluid::ObjectDef jelly;
+    jelly.stiffness = 10.0f;
+    jelly.breakRatio = 1.3f;
+    const fluid::ObjectId id = s.fluid().createObjectBox(fluid::Aabb{{0.0f, 0.0f}, {0.8f, 0.1f}}, jelly).value;
+    const int springs0 = s.fluid().objectInfo(id).value.springCount;
+    // Two kinematic grips through the bar near its ends (the particles they overlap are moved out on
+    // the first step), pulled outwards at 1 m/s.
+    b2Body* left = testing::addBox(*s.box2d, b2Vec2(0.1f, 0.05f), 0.02f, 0.1f, 0.0f, b2_kinematicBody);
+    b2Body* right = testing::addBox(*s.box2d, b2Vec2(0.7f, 0.05f), 0.02f, 0.1f, 0.0f, b2_kinematicBody);
+    left->SetLinearVelocity(b2Vec2(-1.0f, 0.0f));
+    right->SetLinearVelocity(b2Vec2(1.0f, 0.0f));
+    for (int k = 0; k < 30; ++k) REQUIRE(s.coupled->step(kFrame));
+    const int springs1 = s.fluid().objectInfo(id).value.springCount;
+    std::vector<float> xs;
+    for (int i = 0; i < s.fluid().particleCount(); ++i) xs.push_back(s.fluid().positions()[i].x);
+    std::sort(xs.begin(), xs.end());
+    float gap = 0.0f;
+    for (std::size_t k = 1; k < xs.size(); ++k) gap = std::max(gap, xs[k] - xs[k - 1]);
+    INFO("springs " << springs0 << " -> " << springs1 << ", widest gap " << gap << " m");
+    CHECK(springs1 < springs0);
+    CHECK(gap > s.fluid().interactionRadius());
 }
