@@ -29,11 +29,12 @@ int main() {
     water.viscosityBeta = 0.5f;  // run every pass
     w->createMaterial(water);
     w->fillBox(Aabb{{0, 0}, {0.6f, 1.0f}}, FillDef{});
+    w->createObjectBox(Aabb{{1.2f, 0.2f}, {1.5f, 0.5f}}, ObjectDef{});  // a jelly: the springs pass runs
     for (int k = 0; k < 30; ++k) w->step(1.0f / 60.0f);  // warm-up: buffers reach their size
     const long long before = gAllocations;
     for (int k = 0; k < 60; ++k) w->step(1.0f / 60.0f);
     const long long during = gAllocations - before;
-    std::printf("allocations in 60 steps after warm-up: %lld (particles %d, substeps %d)\n", during,
-                w->particleCount(), w->profile().substeps);
+    std::printf("allocations in 60 steps after warm-up: %lld (particles %d, springs %d, substeps %d)\n", during,
+                w->particleCount(), w->springCount(), w->profile().substeps);
     return during == 0 ? 0 : 1;
 }
