@@ -234,3 +234,23 @@ TEST_CASE("bad spring input is rejected and changes nothing", "[fluid][springs][
     CHECK_FALSE(w->createMaterial(goo));
     CHECK(w->materialCount() == 1);
 }
+
+TEST_CASE("viscoelastic springs join different objects only when the material says so", "[fluid][springs]") {
+    // Two touching blobs of goo: springs form inside each; across the seam only when allowed.
+    auto springsAfterOneStep = [](bool across) {
+        auto w = testing::makeWorld(zeroGravity());
+        MaterialDef goo;
+        goo.springStiffness = 1.0f;
+        goo.springsAcrossObjects = across;
+        ObjectDef blob;
+        blob.material = w->createMaterial(goo).value;
+        REQUIRE(w->createObjectBox(Aabb{{0, 0}, {0.2f, 0.2f}}, blob));
+        REQUIRE(w->createObjectBox(Aabb{{0.2f, 0}, {0.4f, 0.2f}}, blob));
+        REQUIRE(w->step(1.0f / 60.0f));
+        return w->springCount();
+    };
+    const int within = springsAfterOneStep(false), across = springsAfterOneStep(true);
+    INFO("springs: objects kept apart " << within << ", joined " << across);
+    // The seam has 10 rows of particles, each within h of a few across it.
+    CHECK(across - within >= 50);
+}

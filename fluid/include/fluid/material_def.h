@@ -47,6 +47,9 @@ struct MaterialDef {
     float yieldRatio = 0.1f;
     /// Plasticity alpha of viscoelastic springs in stretch [1/s].
     float plasticity = 0.3f;
+    /// Let viscoelastic springs also join particles of different objects (or an object and loose
+    /// particles); by default springs never cross an object's boundary.
+    bool springsAcrossObjects = false;
     /// Yield ratio and plasticity in compression; a negative value = the stretch value.
     float yieldRatioCompression = -1.0f;
     float plasticityCompression = -1.0f;

@@ -49,7 +49,7 @@ void formViscoelasticSprings(PassContext& ctx, SpringStore& springs, CellBuffer&
             const int ci = self0 + (a - run.begin);
             for (int c = ci + 1; c < n; ++c) {
                 const int j = cell.index[c];
-                if (p.material[j] != m || p.object[j] != p.object[a]) continue;
+                if (p.material[j] != m || (p.object[j] != p.object[a] && !def.springsAcrossObjects)) continue;
                 const float dx = cell.x[c] - cell.x[ci], dy = cell.y[c] - cell.y[ci];
                 if (dx * dx + dy * dy >= h2) continue;
                 if (springs.findViscoelastic(p.slot[a], p.slot[j]) >= 0) continue;
