@@ -24,16 +24,12 @@ fluid::Status DoughPress::build() {
     // s = sqrt(2 * 0.125 / N), rounded so that a whole number of spacings spans a block's height.
     const float spacing = latticeSpacing(2.0f * kBlockWidth * kBlockHeight, particleTarget(), kBlockHeight);
     const fluid::Aabb tank{{0.0f, 0.0f}, {kTankWidth, kTankHeight}};
-    fluid::WorldDef def = worldDef(spacing);
-    def.container.enabled = true;
-    def.container.box = tank;
-    fluid::Status status = createCoupledWorld(def);
+    fluid::Status status = createTankWorld(spacing, tank, kWallThickness);
     if (!status) return status;
 
     fluid::Result<fluid::MaterialId> material = world().createMaterial(waterIgnoringTank());
     if (!material) return material.status;
 
-    createStaticTank(box2d(), tank, kWallThickness);
 
     static const std::uint32_t colors[2] = {0xffe0a050u, 0xff50b0e0u};
     for (int k = 0; k < 2; ++k) {

@@ -78,10 +78,7 @@ fluid::Status FloatingCrates::build() {
     // s = sqrt(W * depth / N), rounded so that a whole number of spacings spans the depth.
     const float spacing = latticeSpacing(width * kDepth, particleTarget(), kDepth);
     const fluid::Aabb tank{{0.0f, 0.0f}, {width, kTankHeight}};
-    fluid::WorldDef def = worldDef(spacing);
-    def.container.enabled = true;
-    def.container.box = tank;
-    fluid::Status status = createCoupledWorld(def);
+    fluid::Status status = createTankWorld(spacing, tank, kWallThickness);
     if (!status) return status;
 
     // Density 1000 kg/m^2: the crates' density ratios refer to it.
@@ -93,7 +90,6 @@ fluid::Status FloatingCrates::build() {
     fluid::Result<int> filled = world().fillBox({{0.0f, 0.0f}, {width, kDepth}}, fill);
     if (!filled) return filled.status;
 
-    createStaticTank(box2d(), tank, kWallThickness);
 
     // Crates spaced evenly across the tank, at rest, bottoms kDropHeight above the water.
     for (int k = 0; k < count; ++k) {

@@ -16,10 +16,7 @@ int GooPour::defaultSteps() const { return framesFor(5.0, options().dt); }
 fluid::Status GooPour::build() {
     const float spacing = kDefaultSpacing * std::sqrt(float(defaultParticles()) / float(particleTarget()));
     const fluid::Aabb tank{{0.0f, 0.0f}, {kTankWidth, kTankHeight}};
-    fluid::WorldDef def = worldDef(spacing);
-    def.container.enabled = true;
-    def.container.box = tank;
-    fluid::Status status = createCoupledWorld(def);
+    fluid::Status status = createTankWorld(spacing, tank, kWallThickness);
     if (!status) return status;
 
     fluid::MaterialDef gooDef = waterIgnoringTank();
@@ -39,7 +36,6 @@ fluid::Status GooPour::build() {
     fluid::Result<fluid::NozzleId> created = world().createNozzle(nozzle);
     if (!created) return created.status;
 
-    createStaticTank(box2d(), tank, kWallThickness);
 
     // The slope: a right triangle on the floor whose hypotenuse falls to the right at kSlopeDegrees and
     // passes kSlopeHeightAtNozzle under the nozzle.

@@ -34,16 +34,12 @@ fluid::Status JellyDrop::build() {
     // s = sqrt(3 * 0.09 / N), rounded so that a whole number of spacings spans a block's side.
     const float spacing = latticeSpacing(float(kBlocks) * blockArea, particleTarget(), kBlockSize);
     const fluid::Aabb tank{{0.0f, 0.0f}, {kTankWidth, kTankHeight}};
-    fluid::WorldDef def = worldDef(spacing);
-    def.container.enabled = true;
-    def.container.box = tank;
-    fluid::Status status = createCoupledWorld(def);
+    fluid::Status status = createTankWorld(spacing, tank, kWallThickness);
     if (!status) return status;
 
     fluid::Result<fluid::MaterialId> jelly = world().createMaterial(waterIgnoringTank());
     if (!jelly) return jelly.status;
 
-    createStaticTank(box2d(), tank, kWallThickness);
 
     // The obstacles: one static body, one fixture each, in the default collision category (the jelly
     // collides with them; only the tank walls are left to the fluid's container).

@@ -99,6 +99,15 @@ fluid::Status Scene::createWorld(const fluid::WorldDef& def) {
     return fluid::Status::ok();
 }
 
+fluid::Status Scene::createTankWorld(float spacing, const fluid::Aabb& tank, float wallThickness) {
+    fluid::WorldDef def = worldDef(spacing);
+    def.container.enabled = true;
+    def.container.box = tank;
+    fluid::Status status = createCoupledWorld(def);
+    if (status) createStaticTank(box2d(), tank, wallThickness);
+    return status;
+}
+
 fluid::Status Scene::createCoupledWorld(const fluid::WorldDef& def) {
     auto box2d = std::make_unique<b2World>(b2Vec2(0.0f, kGravity));
     fluid::Result<std::unique_ptr<coupling::CoupledWorld>> result = coupling::CoupledWorld::create(box2d.get(), def);

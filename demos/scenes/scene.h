@@ -115,6 +115,10 @@ protected:
     /// world() is then the coupled fluid and every frame calls CoupledWorld::step. Fails with the
     /// library's message.
     fluid::Status createCoupledWorld(const fluid::WorldDef& def);
+    /// A coupled world for a tank scene: the fluid's container is the tank (it holds the fluid) and a
+    /// static Box2D floor and walls of the given thickness [m] in kTankCategory hold the bodies; the
+    /// scene's fluid materials leave that category out of their mask (waterIgnoringTank()).
+    fluid::Status createTankWorld(float spacing, const fluid::Aabb& tank, float wallThickness);
     /// The scene's b2World; only after createCoupledWorld succeeded.
     b2World& box2d() { return *box2d_; }
     const b2World& box2d() const { return *box2d_; }

@@ -18,10 +18,7 @@ fluid::Status WaterWheel::build() {
     const float spacing =
         kDefaultSpacing * std::sqrt(float(defaultParticles()) / float(particleTarget()));
     const fluid::Aabb tank{{0.0f, 0.0f}, {kTankWidth, kTankHeight}};
-    fluid::WorldDef def = worldDef(spacing);
-    def.container.enabled = true;
-    def.container.box = tank;
-    fluid::Status status = createCoupledWorld(def);
+    fluid::Status status = createTankWorld(spacing, tank, kWallThickness);
     if (!status) return status;
 
     fluid::Result<fluid::MaterialId> water = world().createMaterial(waterIgnoringTank());
@@ -34,7 +31,6 @@ fluid::Status WaterWheel::build() {
     fluid::Result<fluid::NozzleId> created = world().createNozzle(nozzle);
     if (!created) return created.status;
 
-    createStaticTank(box2d(), tank, kWallThickness);
 
     b2BodyDef groundDef;
     groundDef.type = b2_staticBody;
