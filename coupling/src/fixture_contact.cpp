@@ -43,6 +43,22 @@ bool castDisc(const FixtureGeometry& g, const ParticleProxy& disc, const b2Vec2&
     return true;
 }
 
+// Distance from a local point to the child's core shape (its skin radius not included), by GJK.
+b2DistanceOutput coreDistance(const FixtureGeometry& g, const b2Vec2& p) {
+    const ParticleProxy point(0.0f);
+    b2DistanceInput in;
+    in.proxyA = g.proxy;
+    in.proxyB = point.proxy;
+    in.transformA.SetIdentity();
+    in.transformB = at(p);
+    in.useRadii = false;
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput out;
+    b2Distance(&out, &cache, &in);
+    return out;
+}
+
 }  // namespace
 
 void FixtureGeometry::set(b2Fixture* f, int childIndex, float particleRadius) {
@@ -86,16 +102,7 @@ ParticleContact findContact(const FixtureGeometry& g, const b2Vec2& start, const
     }
 
     // 2. Resting: the end position lies within reach of the core shape.
-    b2DistanceInput in;
-    in.proxyA = g.proxy;
-    in.proxyB = disc.proxy;
-    in.transformA.SetIdentity();
-    in.transformB = at(end);
-    in.useRadii = false;
-    b2SimplexCache cache;
-    cache.count = 0;
-    b2DistanceOutput out;
-    b2Distance(&out, &cache, &in);
+    const b2DistanceOutput out = coreDistance(g, end);
     if (out.distance >= reach) return c;
     if (out.distance > 1e-6f) {
         c.normal = (1.0f / out.distance) * (out.pointB - out.pointA);
@@ -117,17 +124,7 @@ ParticleContact findContact(const FixtureGeometry& g, const b2Vec2& start, const
 }
 
 bool distanceToShape(const FixtureGeometry& g, const b2Vec2& p, float& distance, b2Vec2& closest) {
-    const ParticleProxy point(0.0f);
-    b2DistanceInput in;
-    in.proxyA = g.proxy;
-    in.proxyB = point.proxy;
-    in.transformA.SetIdentity();
-    in.transformB = at(p);
-    in.useRadii = false;
-    b2SimplexCache cache;
-    cache.count = 0;
-    b2DistanceOutput out;
-    b2Distance(&out, &cache, &in);
+    const b2DistanceOutput out = coreDistance(g, p);
     distance = out.distance - g.proxy.m_radius;
     closest = out.pointA;
     return out.distance > 1e-6f;
