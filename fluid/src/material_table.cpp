@@ -48,6 +48,7 @@ void MaterialTable::add(const MaterialDef& def, float spacing, float rest, float
     beta.push_back(def.viscosityBeta);
     mass.push_back(def.density * spacing * spacing);
     friction.push_back(def.friction);
+    cohesion.push_back(def.cohesion);
 }
 
 bool MaterialTable::setStepStiffness(float autoStiffness, float maxStiffness) {

@@ -62,6 +62,7 @@ public:
     std::vector<float> beta;           ///< [1/m]
     std::vector<float> mass;           ///< particle mass [kg]
     std::vector<float> friction;       ///< Coulomb coefficient [-]
+    std::vector<float> cohesion;       ///< share of Clavet's negative pressure kept [-]
 
 private:
     std::vector<MaterialDef> defs_;

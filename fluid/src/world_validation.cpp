@@ -99,6 +99,8 @@ Status validateMaterialDef(const MaterialDef& d) {
     c.positive("MaterialDef.density", d.density)
         .nonNegative("MaterialDef.stiffness", d.stiffness)
         .nonNegative("MaterialDef.nearStiffnessRatio", d.nearStiffnessRatio)
+        .nonNegative("MaterialDef.cohesion", d.cohesion)
+        .rule(!(d.cohesion > 1.0f), "MaterialDef.cohesion must be <= 1 (got " + describe(d.cohesion) + ")")
         .nonNegative("MaterialDef.restDensity", d.restDensity)
         .nonNegative("MaterialDef.viscositySigma", d.viscositySigma)
         .nonNegative("MaterialDef.viscosityBeta", d.viscosityBeta)

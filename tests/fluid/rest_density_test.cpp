@@ -75,3 +75,30 @@ TEST_CASE("a zero-gravity blob settles at the lattice density", "[fluid][density
     // Without the offset the blob would expand until rho sat ~3.7% below the lattice value (nr = 0.2).
     CHECK(std::fabs(mean / lattice - 1.0) < 0.006);
 }
+
+TEST_CASE("cohesion: Clavet's negative pressure holds a spreading blob together, cohesion 0 does not",
+          "[fluid][density]") {
+    auto spreadAfterOneSecond = [](float cohesion) {
+        WorldDef def;
+        def.particleSpacing = 0.02f;
+        def.gravity = Vec2{0.0f, 0.0f};
+        MaterialDef m;
+        m.cohesion = cohesion;
+        auto w = testing::makeWorld(def, m);
+        REQUIRE(w->fillCircle(Vec2{0.0f, 0.0f}, 0.2f, FillDef{}));
+        for (int i = 0; i < w->particleCount(); ++i) {  // a gentle outward burst, 0.5 m/s at the rim
+            const Vec2 p = w->positions()[i];
+            REQUIRE(w->setVelocity(i, 2.5f * p));
+        }
+        for (int k = 0; k < 60; ++k) REQUIRE(w->step(1.0f / 60.0f));
+        const Aabb b = w->bounds();
+        return b.upper.x - b.lower.x;
+    };
+    const float cohesive = spreadAfterOneSecond(1.0f), loose = spreadAfterOneSecond(0.0f);
+    INFO("width after 1 s: cohesion 1 " << cohesive << " m, cohesion 0 " << loose << " m");
+    CHECK(cohesive < 0.9f * loose);
+    MaterialDef bad;
+    bad.cohesion = 1.5f;
+    auto w = testing::makeWorld(WorldDef{});
+    CHECK_FALSE(w->createMaterial(bad));
+}

@@ -31,6 +31,14 @@ struct MaterialDef {
     /// by the near-pressure offset so that the fluid really rests there (World::pressureRestDensity).
     float restDensity = 0.0f;
 
+    /// Cohesion: how much of Clavet's negative pressure (surface tension) the fluid keeps, in [0, 1].
+    /// 1 = the paper's P = k (rho - rho0) at any density; 0 = no particle pulls on its neighbours more
+    /// than the rest state needs (its virial pressure P + (B/A) PNear stays >= 0). Water at Box2D's
+    /// scale has next to no surface tension: with 1 the surface acts as a membrane that holds floating
+    /// bodies up (a crate of density ratio 0.7 floated 0.27 too high); with 0 a dam break's front runs
+    /// about 15% ahead of the experiment instead of 8% (docs/solver.md).
+    float cohesion = 1.0f;
+
     /// Linear viscosity sigma of Clavet §5.3 [1/s]. Pair: arithmetic mean of the two materials.
     float viscositySigma = 0.0f;
 

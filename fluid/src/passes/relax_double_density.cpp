@@ -98,9 +98,13 @@ void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
         const MaterialId m = p.material[a];
         const float nearPressure = mt.nearStiffness[m] * rhoNear;
         float pressure = mt.stiffness[m] * (rho - mt.pressureRest[m]);
-        // An object's particles never pull (virial pressure P + (B/A) PNear >= 0): its springs hold
-        // its shape, and surface tension would squeeze it out of its rest shape.
-        if (p.object[a] >= 0) pressure = maxOf(pressure, -ctx.nearToPressure * nearPressure);
+        // Cohesion: the pressure may fall below the virial zero -(B/A) PNear by cohesion times its
+        // largest possible fall, k rho0 (so cohesion 1 never clamps). An object's particles never pull:
+        // its springs hold its shape, and surface tension would squeeze it out of its rest shape.
+        const float cohesion = p.object[a] >= 0 ? 0.0f : mt.cohesion[m];
+        if (cohesion < 1.0f)
+            pressure = maxOf(pressure, -ctx.nearToPressure * nearPressure -
+                                           cohesion * mt.stiffness[m] * mt.pressureRest[m]);
         const float massI = kUniformMass ? 0.0f : mt.mass[m];
         float sx = 0.0f, sy = 0.0f;
         for (int c = 0; c < n; ++c) {
