@@ -34,3 +34,7 @@ add_executable(coupling-tests
 target_link_libraries(coupling-tests PRIVATE coupling Catch2::Catch2)
 target_include_directories(coupling-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(coupling-tests)
+
+# A game project builds against the installed package.
+add_test(NAME "installed package builds the embedding example"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
