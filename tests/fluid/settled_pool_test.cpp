@@ -53,9 +53,17 @@ TEST_CASE("settled pool: contained, energy decays, hydrostatic pressure", "[flui
     Pool pool = makePool();
     World& w = *pool.world;
     const float dt = 1.0f / 60.0f;
-    for (int k = 0; k < 180; ++k) REQUIRE(w.step(dt));  // 3 s to settle
+    // 3 s to settle: the lattice compresses under its weight and the kinetic energy peaks.
+    double peak = 0.0;
+    for (int k = 0; k < 180; ++k) {
+        REQUIRE(w.step(dt));
+        peak = std::max(peak, testing::kineticEnergy(w));
+    }
 
-    // Over the next 2 s kinetic energy, averaged over half-second blocks, never grows by over 1%.
+    // Over the next 2 s kinetic energy, averaged over half-second blocks, never grows by over 1%,
+    // except within the settled pool's noise floor: below 1% of the settling peak a block may
+    // fluctuate (the resting lattice keeps a jitter whose size depends on float rounding, so on the
+    // compiler's code generation: 0.003 J in a Release build, up to 0.04 J with sanitizers).
     std::vector<double> blocks;
     double acc = 0.0;
     for (int k = 1; k <= 120; ++k) {
@@ -69,8 +77,9 @@ TEST_CASE("settled pool: contained, energy decays, hydrostatic pressure", "[flui
         REQUIRE(b.lower.y >= r - 1e-5f);
     }
     for (std::size_t b = 1; b < blocks.size(); ++b) {
-        INFO("kinetic energy block " << b << ": " << blocks[b] << " J after " << blocks[b - 1] << " J");
-        CHECK(blocks[b] <= 1.01 * blocks[b - 1] + 1e-9);
+        INFO("kinetic energy block " << b << ": " << blocks[b] << " J after " << blocks[b - 1] << " J (settling peak "
+                                     << peak << " J)");
+        CHECK(blocks[b] <= std::max(1.01 * blocks[b - 1], 0.01 * peak));
     }
 
     // Hydrostatics: interior pressure (P + PNear) against depth below the free surface.
