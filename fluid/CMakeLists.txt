@@ -23,6 +23,7 @@ add_library(fluid
   src/passes/update_velocities.cpp
 )
 add_library(fluid::fluid ALIAS fluid)
+add_library(b2fluid::fluid ALIAS fluid)
 target_include_directories(fluid
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,6 +1,6 @@
 // Velocity pass of Clavet et al. 2005, Algorithm 1: velocities from positions, with a speed cap and a
 // non-finite check so that a blow-up is reported instead of spreading.
-// Deviation from the paper: the speed cap (|v| <= h / dt) is ours.
+// Deviation from the paper: the speed cap (|v| <= 2 maxMoveFraction h / dt) is ours.
 #include "update_velocities.h"
 
 #include <cmath>
@@ -13,7 +13,9 @@ int updateVelocities(PassContext& ctx, std::vector<std::uint8_t>& nonFinite) {
     ParticleStore& p = ctx.particles;
     const std::size_t n = p.position.size();
     const float inverseDt = 1.0f / ctx.dt;
-    const float maxSpeed = ctx.radius * inverseDt;
+    // Twice the motion limit the substep planner plans for: a flow the planner saw never reaches it,
+    // while a blow-up (fluid spawned inside a body, say) cannot outrun the neighbour search.
+    const float maxSpeed = 2.0f * ctx.def.solver.maxMoveFraction * ctx.radius * inverseDt;
     int bad = 0;
     for (std::size_t i = 0; i < n; ++i) {
         Vec2 v = inverseDt * (p.position[i] - p.previous[i]);
