@@ -6,6 +6,7 @@ add_library(coupling
   src/body_impulses.cpp
 )
 add_library(fluid::coupling ALIAS coupling)
+add_library(b2fluid::coupling ALIAS coupling)
 target_include_directories(coupling
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

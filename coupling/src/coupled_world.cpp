@@ -207,8 +207,15 @@ public:
                 const b2Vec2 n = b2Mul(next.q, normal);
                 if (contact.kind == ParticleContact::kInside) {
                     // Found inside (spawned there, or a body moved onto it): move it out without an
-                    // impulse, so overlaps cannot launch bodies.
+                    // impulse, so overlaps cannot launch bodies. More than h deep, there is no room
+                    // for it at the surface (fluid spawned over a body would pile up there and
+                    // explode): it is destroyed instead.
                     const b2Vec2 out = b2Mul(next, contact.center) - worldOld;
+                    if (out.Length() > access.interactionRadius()) {
+                        access.destroyLater(i);
+                        ++owner_.stats_.destroyedInside;
+                        continue;
+                    }
                     x[i] = toFluid(worldOld + out);
                     access.previous()[i] = toFluid(world0 + out);
                     ++owner_.stats_.pushedOut;

@@ -36,6 +36,13 @@ void SubstepAccess::addBoundarySample(int particle, Vec2 normal, float distance,
                                                   Vec2{}, surfaceVelocity, friction, 0.0f});
 }
 
+void SubstepAccess::destroyLater(int particle) {
+    World::Impl& w = world_.impl();
+    if (w.buried.size() != w.particles.position.size()) w.buried.assign(w.particles.position.size(), 0);
+    if (!w.buried[static_cast<std::size_t>(particle)]) ++w.buriedCount;
+    w.buried[static_cast<std::size_t>(particle)] = 1;
+}
+
 const std::vector<BoundarySample>& SubstepAccess::boundarySamples() const { return world_.impl().boundaries.samples; }
 
 }  // namespace fluid

@@ -63,7 +63,18 @@ void runSolids(World::Impl& w, PassContext& ctx);
 void runContainer(World::Impl&, PassContext& ctx) { collideContainer(ctx); }
 void runFriction(World::Impl& w, PassContext& ctx) { w.boundaries.applyFriction(w.particles, w.materials, ctx.dt); }
 void runVelocity(World::Impl& w, PassContext& ctx) {
-    if (updateVelocities(ctx, w.nonFinite) > 0) w.removeMarked(w.nonFinite);
+    const int bad = updateVelocities(ctx, w.nonFinite);
+    if (bad > 0) w.removeMarked(w.nonFinite);
+}
+
+// Particles a solid collider asked to destroy (deep inside it), removed after the velocity pass.
+int removeBuried(World::Impl& w) {
+    if (w.buriedCount == 0) return 0;
+    const int count = w.buriedCount;
+    w.removeMarked(w.buried);
+    w.buried.clear();
+    w.buriedCount = 0;
+    return count;
 }
 
 // Algorithm 1 of Clavet et al. 2005, in order (springs and bodies join in later modules).
@@ -115,6 +126,7 @@ namespace {
 void runSolids(World::Impl& w, PassContext& ctx) {
     SubstepAccess access(*w.self, ctx.dt);
     w.hooks->collide(access);
+    w.profile.destroyedBySolids += removeBuried(w);
 }
 
 // Boundaries pass: container walls, then the hooks' solids, grouped by particle for the relaxation.

@@ -53,6 +53,8 @@ struct World::Impl {
     SpringScratch springScratch;
     RelaxationScratch relaxationScratch;
     std::vector<std::uint8_t> nonFinite;  // velocity pass: particles to drop
+    std::vector<std::uint8_t> buried;     // solids pass: particles a collider asked to destroy
+    int buriedCount = 0;
     std::vector<Vec2> fillSites;          // creation calls: lattice sites
 
     /// Removes the marked particles and every spring that loses an end (all removals go here, so no

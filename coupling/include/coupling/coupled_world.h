@@ -28,6 +28,7 @@ struct CouplingStats {
     int contacts = 0;          ///< particle-fixture contacts resolved, summed over substeps
     int bodiesTouched = 0;     ///< distinct dynamic bodies that received fluid impulses
     int pushedOut = 0;         ///< particles found inside a solid and moved out without an impulse
+    int destroyedInside = 0;   ///< particles found more than h inside a solid (spawned there) and destroyed
     int energyLimited = 0;     ///< body impulses scaled down so the body gained no more energy than the fluid gave
 };
 

@@ -43,6 +43,7 @@ struct StepProfile {
     float maxStiffness = 0.0f;       ///< largest stiffness k used this step [m/s^2]
     bool stiffnessCapped = false;    ///< a stiffness was lowered to SolverDef::stabilityLimit
     int passesRun = 0;               ///< number of distinct passes that ran at least once
+    int destroyedBySolids = 0;       ///< particles a solid collider destroyed (found deep inside it)
 
     const PassProfile& operator[](Pass pass) const { return passes[static_cast<int>(pass)]; }
     PassProfile& operator[](Pass pass) { return passes[static_cast<int>(pass)]; }

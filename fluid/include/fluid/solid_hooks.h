@@ -59,6 +59,9 @@ public:
     /// Adds a solid surface near a particle (see BoundarySample); only during sampleBoundaries.
     void addBoundarySample(int particle, Vec2 normal, float distance, int solid, Vec2 surfaceVelocity,
                            float friction);
+    /// Asks for particle i to be destroyed at the end of this substep (a collider's policy for
+    /// particles found deep inside a solid, where no push-out would give them room).
+    void destroyLater(int particle);
     /// The samples of this substep, with the impulses the relaxation accumulated in them.
     const std::vector<BoundarySample>& boundarySamples() const;
 
