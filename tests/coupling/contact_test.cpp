@@ -171,3 +171,30 @@ TEST_CASE("a heavy crate dropped into a pool: no particle inside it after any st
     CHECK(crate->GetPosition().y < 0.12f + 0.06f);
     CHECK(s.coupled->stats().energyLimited >= 0);
 }
+
+TEST_CASE("fluid spawned over a body: deep particles go, the rest settle without exploding", "[coupling][stress]") {
+    testing::CoupledScene s = testing::makeCoupled(0.02f, kGravity);
+    testing::addTank(*s.box2d, 4.0f, 4.0f);
+    testing::addBox(*s.box2d, b2Vec2(2.0f, 1.0f), 0.5f, 0.3f, 0.0f, b2_staticBody);
+    REQUIRE(s.fluid().fillBox(fluid::Aabb{{1.0f, 0.2f}, {3.0f, 2.2f}}, fluid::FillDef{}));  // 100 x 100
+    const int spawned = s.fluid().particleCount();
+    REQUIRE(s.coupled->countParticlesInside(0.0f) > 500);
+    float fastest = 0.0f;  // over the first 0.1 s: before anything has fallen far
+    int destroyed = 0;
+    for (int k = 0; k < 60; ++k) {
+        REQUIRE(s.coupled->step(kFrame));
+        destroyed += s.coupled->stats().destroyedInside;
+        REQUIRE(s.coupled->countParticlesInside(0.002f) == 0);
+        if (k < 6)
+            for (int i = 0; i < s.fluid().particleCount(); ++i)
+                fastest = std::max(fastest, fluid::length(s.fluid().velocities()[i]));
+    }
+    INFO("destroyed " << destroyed << " of " << spawned << ", fastest particle in the first 0.1 s " << fastest
+                      << " m/s");
+    CHECK(destroyed > 0);
+    CHECK(s.fluid().particleCount() == spawned - destroyed);
+    // In 0.1 s gravity gives 1 m/s. The shallow overlap, pushed out to the surface, still kicks some
+    // particles (13 m/s measured), but piling every buried particle onto the surface sent them to
+    // the 72 m/s speed cap.
+    CHECK(fastest < 20.0f);
+}
