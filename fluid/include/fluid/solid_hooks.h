@@ -34,6 +34,7 @@ struct BoundarySample {
 /// the substep (the grid reorders particles at every substep).
 class SubstepAccess {
 public:
+    /// Number of particles.
     int count() const;
     /// Substep length [s], interaction radius h [m], particle spacing [m]; a particle's collision
     /// radius is half a spacing.
@@ -44,6 +45,7 @@ public:
     Vec2* positions();
     /// Positions at the start of the substep [m]; velocity = (position - previous) / dt.
     Vec2* previous();
+    /// Material of each particle.
     const MaterialId* materials() const;
     /// Particle mass of a material [kg].
     float mass(MaterialId m) const;
@@ -65,6 +67,7 @@ public:
     /// The samples of this substep, with the impulses the relaxation accumulated in them.
     const std::vector<BoundarySample>& boundarySamples() const;
 
+    /// Access to world during a substep of length dt [s] (made by World::step).
     explicit SubstepAccess(World& world, float dt) : world_(world), dt_(dt) {}
 
 private:
