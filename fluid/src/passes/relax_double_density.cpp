@@ -42,8 +42,12 @@ Vec2 coincidentDirection(std::uint32_t a, std::uint32_t b) {
 
 // Density sums of one particle against the buffer (its own slot contributes (1-0)^2 = 1 and
 // (1-0)^3 = 1, removed afterwards so the loop needs no branch). Counts near-coincident candidates.
+// With kKeep, each candidate's distance r and kernel weight u = 1 - r/h go to keepR and keepU, so the
+// displacement loop that follows (same positions) need not take the square roots again.
+template <bool kKeep>
 inline void densitySums(const CellBuffer& b, int n, float xi, float yi, float inverseH, float& rho,
-                        float& rhoNear, int& coincident) {
+                        float& rhoNear, int& coincident, float* __restrict keepR = nullptr,
+                        float* __restrict keepU = nullptr) {
     float d = 0.0f, dn = 0.0f;
     float close = 0.0f;  // float, so the loop has one vector type
     const float* __restrict bx = b.x.data();
@@ -56,6 +60,10 @@ inline void densitySums(const CellBuffer& b, int n, float xi, float yi, float in
         d += u2;
         dn += u2 * u;
         close += (r * inverseH < kCoincident) ? 1.0f : 0.0f;
+        if (kKeep) {
+            keepR[c] = r;
+            keepU[c] = u;
+        }
     }
     rho = d - 1.0f;
     rhoNear = dn - 1.0f;
@@ -77,12 +85,16 @@ void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
     float* __restrict bx = b.x.data();
     float* __restrict by = b.y.data();
     BoundarySamples* walls = ctx.boundaries && !ctx.boundaries->empty() ? ctx.boundaries : nullptr;
+    s.distance.resize(static_cast<std::size_t>(n));
+    s.weight.resize(static_cast<std::size_t>(n));
+    float* __restrict kr = s.distance.data();
+    float* __restrict ku = s.weight.data();
     for (int a = run.begin; a < run.end; ++a) {
         const int ci = self0 + (a - run.begin);
         const float xi = bx[ci], yi = by[ci];
         float rho, rhoNear;
         int coincident;
-        densitySums(b, n, xi, yi, inverseH, rho, rhoNear, coincident);
+        densitySums<true>(b, n, xi, yi, inverseH, rho, rhoNear, coincident, kr, ku);
         int sample0 = 0, sample1 = 0;
         if (walls) {
             sample0 = walls->start[a];
@@ -109,8 +121,7 @@ void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
         float sx = 0.0f, sy = 0.0f;
         for (int c = 0; c < n; ++c) {
             const float dx = bx[c] - xi, dy = by[c] - yi;
-            const float r = std::sqrt(dx * dx + dy * dy);
-            const float u = maxOf(1.0f - r * inverseH, 0.0f);
+            const float r = kr[c], u = ku[c];  // from the density loop, over the same positions
             // D / r, so that D r_hat = (D / r) (dx, dy); the self slot has dx = dy = 0.
             const float perLength = dt2 * (pressure * u + nearPressure * u * u) / maxOf(r, kCoincident * h);
             const float shareJ = kUniformMass ? 0.5f : massI / (massI + s.mass[c]);
@@ -179,8 +190,8 @@ void measureDensities(const Vec2* positions, int n, float radius, std::vector<fl
             const int ci = self0 + (a - run.begin);
             const int original = grid.order()[a];
             int coincident;
-            densitySums(cell, count, cell.x[ci], cell.y[ci], inverseH, density[original], nearDensity[original],
-                        coincident);
+            densitySums<false>(cell, count, cell.x[ci], cell.y[ci], inverseH, density[original],
+                               nearDensity[original], coincident);
         }
     }
 }

@@ -9,6 +9,7 @@ namespace fluid {
 struct RelaxationScratch {
     CellBuffer cell;
     std::vector<float> mass;  ///< candidate masses (only when materials differ in mass)
+    std::vector<float> distance, weight;  ///< per candidate r and 1 - r/h of the particle being relaxed
 };
 
 /// One Gauss-Seidel sweep of double density relaxation over all particles, in grid-cell order.
