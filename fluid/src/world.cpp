@@ -209,15 +209,12 @@ Result<int> addSites(World::Impl& w, const std::vector<Vec2>& sites, const FillD
     return r;
 }
 
-bool finiteBox(const Aabb& b) { return isFinite(b.lower) && isFinite(b.upper); }
-
 }  // namespace
 
 Result<int> World::fillBox(const Aabb& box, const FillDef& def) {
     Result<int> r;
     r.status = validateFillDef(def, materialCount());
-    if (r.status && (!finiteBox(box) || !(box.upper.x > box.lower.x) || !(box.upper.y > box.lower.y)))
-        r.status = Status::error("fillBox: box must be finite with upper > lower");
+    if (r.status) r.status = validateBoxShape(box, "fillBox");
     if (!r.status) return r;
     impl_->fillSites.clear();
     latticeInBox(box, impl_->spacing, impl_->fillSites);
@@ -227,8 +224,7 @@ Result<int> World::fillBox(const Aabb& box, const FillDef& def) {
 Result<int> World::fillCircle(Vec2 center, float radius, const FillDef& def) {
     Result<int> r;
     r.status = validateFillDef(def, materialCount());
-    if (r.status && (!isFinite(center) || !std::isfinite(radius) || !(radius > 0.0f)))
-        r.status = Status::error("fillCircle: center must be finite and radius > 0 (got " + std::to_string(radius) + ")");
+    if (r.status) r.status = validateCircleShape(center, radius, "fillCircle");
     if (!r.status) return r;
     impl_->fillSites.clear();
     latticeInCircle(center, radius, impl_->spacing, impl_->fillSites);
@@ -238,24 +234,7 @@ Result<int> World::fillCircle(Vec2 center, float radius, const FillDef& def) {
 Result<int> World::fillPolygon(const Vec2* vertices, int vertexCount, const FillDef& def) {
     Result<int> r;
     r.status = validateFillDef(def, materialCount());
-    if (r.status && (vertices == nullptr || vertexCount < 3))
-        r.status = Status::error("fillPolygon: needs at least 3 vertices (got " + std::to_string(vertexCount) + ")");
-    if (r.status) {
-        for (int k = 0; k < vertexCount; ++k)
-            if (!isFinite(vertices[k])) r.status = Status::error("fillPolygon: vertex " + std::to_string(k) + " is not finite");
-    }
-    if (r.status) {
-        // Convex: every turn has the same sign, and the area is not zero.
-        int positive = 0, negative = 0;
-        for (int k = 0; k < vertexCount; ++k) {
-            const Vec2 a = vertices[k], b = vertices[(k + 1) % vertexCount], c = vertices[(k + 2) % vertexCount];
-            const float turn = cross(b - a, c - b);
-            positive += turn > 0.0f;
-            negative += turn < 0.0f;
-        }
-        if ((positive > 0 && negative > 0) || (positive == 0 && negative == 0))
-            r.status = Status::error("fillPolygon: vertices must form a convex polygon with nonzero area");
-    }
+    if (r.status) r.status = validatePolygonShape(vertices, vertexCount, "fillPolygon");
     if (!r.status) return r;
     impl_->fillSites.clear();
     latticeInConvexPolygon(vertices, vertexCount, impl_->spacing, impl_->fillSites);

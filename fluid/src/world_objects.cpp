@@ -72,9 +72,7 @@ Status checkObject(const World::Impl& w, ObjectId id) {
 Result<ObjectId> World::createObjectBox(const Aabb& box, const ObjectDef& def) {
     Result<ObjectId> r;
     r.status = validateObjectDef(def, materialCount());
-    if (r.status && (!isFinite(box.lower) || !isFinite(box.upper) || !(box.upper.x > box.lower.x) ||
-                     !(box.upper.y > box.lower.y)))
-        r.status = Status::error("createObjectBox: box must be finite with upper > lower");
+    if (r.status) r.status = validateBoxShape(box, "createObjectBox");
     if (!r.status) return r;
     impl_->fillSites.clear();
     latticeInBox(box, impl_->spacing, impl_->fillSites);
@@ -84,8 +82,7 @@ Result<ObjectId> World::createObjectBox(const Aabb& box, const ObjectDef& def) {
 Result<ObjectId> World::createObjectCircle(Vec2 center, float radius, const ObjectDef& def) {
     Result<ObjectId> r;
     r.status = validateObjectDef(def, materialCount());
-    if (r.status && (!isFinite(center) || !std::isfinite(radius) || !(radius > 0.0f)))
-        r.status = Status::error("createObjectCircle: center must be finite and radius > 0");
+    if (r.status) r.status = validateCircleShape(center, radius, "createObjectCircle");
     if (!r.status) return r;
     impl_->fillSites.clear();
     latticeInCircle(center, radius, impl_->spacing, impl_->fillSites);
@@ -95,21 +92,11 @@ Result<ObjectId> World::createObjectCircle(Vec2 center, float radius, const Obje
 Result<ObjectId> World::createObjectPolygon(const Vec2* vertices, int vertexCount, const ObjectDef& def) {
     Result<ObjectId> r;
     r.status = validateObjectDef(def, materialCount());
+    if (r.status) r.status = validatePolygonShape(vertices, vertexCount, "createObjectPolygon");
     if (!r.status) return r;
-    // Reuse the fill's checks (vertex count, finiteness, convexity) on a throwaway fill.
-    FillDef probe;
-    probe.material = def.material;
-    const int before = particleCount();
-    Result<int> filled = fillPolygon(vertices, vertexCount, probe);
-    if (!filled) {
-        r.status = Status::error(std::string("createObjectPolygon: ") + filled.status.message());
-        return r;
-    }
-    std::vector<Vec2> sites(impl_->particles.position.begin() + before, impl_->particles.position.end());
-    std::vector<std::uint8_t> remove(static_cast<std::size_t>(particleCount()), 0);
-    std::fill(remove.begin() + before, remove.end(), 1);
-    impl_->removeMarked(remove);
-    return createObject(*impl_, sites, def, "createObjectPolygon");
+    impl_->fillSites.clear();
+    latticeInConvexPolygon(vertices, vertexCount, impl_->spacing, impl_->fillSites);
+    return createObject(*impl_, impl_->fillSites, def, "createObjectPolygon");
 }
 
 Result<ObjectInfo> World::objectInfo(ObjectId id) const {

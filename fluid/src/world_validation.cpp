@@ -167,6 +167,35 @@ Status validateObjectDef(const ObjectDef& d, int materialCount) {
     return c.status();
 }
 
+Status validateBoxShape(const Aabb& b, const char* call) {
+    if (isFinite(b.lower) && isFinite(b.upper) && b.upper.x > b.lower.x && b.upper.y > b.lower.y) return Status::ok();
+    return Status::error(std::string(call) + ": box must be finite with upper > lower");
+}
+
+Status validateCircleShape(Vec2 center, float radius, const char* call) {
+    if (isFinite(center) && std::isfinite(radius) && radius > 0.0f) return Status::ok();
+    return Status::error(std::string(call) + ": center must be finite and radius > 0 (got " + describe(radius) + ")");
+}
+
+Status validatePolygonShape(const Vec2* vertices, int vertexCount, const char* call) {
+    const std::string name(call);
+    if (vertices == nullptr || vertexCount < 3)
+        return Status::error(name + ": needs at least 3 vertices (got " + std::to_string(vertexCount) + ")");
+    for (int k = 0; k < vertexCount; ++k)
+        if (!isFinite(vertices[k])) return Status::error(name + ": vertex " + std::to_string(k) + " is not finite");
+    // Convex: every turn has the same sign, and the area is not zero.
+    int positive = 0, negative = 0;
+    for (int k = 0; k < vertexCount; ++k) {
+        const Vec2 a = vertices[k], b = vertices[(k + 1) % vertexCount], c = vertices[(k + 2) % vertexCount];
+        const float turn = cross(b - a, c - b);
+        positive += turn > 0.0f;
+        negative += turn < 0.0f;
+    }
+    if ((positive > 0 && negative > 0) || (positive == 0 && negative == 0))
+        return Status::error(name + ": vertices must form a convex polygon with nonzero area");
+    return Status::ok();
+}
+
 Status validateFrameDt(float dt) {
     Checker c;
     c.positive("step dt", dt);

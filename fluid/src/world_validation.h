@@ -17,5 +17,10 @@ Status validateFillDef(const FillDef& def, int materialCount);
 Status validateNozzleDef(const NozzleDef& def, int materialCount, float spacing);
 Status validateFrameDt(float dt);
 Status validateObjectDef(const ObjectDef& def, int materialCount);
+/// Shapes of fills and objects; `call` names the API call in the message.
+Status validateBoxShape(const Aabb& box, const char* call);
+Status validateCircleShape(Vec2 center, float radius, const char* call);
+/// At least 3 finite vertices forming a convex polygon of nonzero area (either winding).
+Status validatePolygonShape(const Vec2* vertices, int vertexCount, const char* call);
 
 }  // namespace fluid
