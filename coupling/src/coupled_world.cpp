@@ -273,13 +273,10 @@ public:
                     b2AABB box = f->GetAABB(c);
                     if (!overlaps(box, fluidBox)) continue;
                     geometry_.set(f, c, r);
+                    // The last substep's grid (particles have moved less than h since; the query
+                    // grows the box by h), not a scan of every particle per fixture.
                     near_.clear();
-                    for (int i = 0; i < access.count(); ++i) {
-                        const fluid::Vec2 p = x[i];
-                        if (p.x >= box.lowerBound.x - r && p.x <= box.upperBound.x + r && p.y >= box.lowerBound.y - r &&
-                            p.y <= box.upperBound.y + r)
-                            near_.push_back(i);
-                    }
+                    access.particlesNear(fluid::Aabb{toFluid(box.lowerBound), toFluid(box.upperBound)}, near_);
                     const b2Filter filter = f->GetFilterData();
                     for (int i : near_) {
                         if (!shouldCollide(access.material(access.materials()[i]), filter)) continue;
