@@ -26,6 +26,11 @@ add_library(scenes STATIC
   scenes/jelly_drop.cpp
   scenes/dough_press.cpp
   scenes/goo_pour.cpp
+  scenes/energy.cpp
+  scenes/heavy_crate.cpp
+  scenes/projectile.cpp
+  scenes/jelly_squeeze.cpp
+  scenes/spawn_overlap.cpp
 )
 target_include_directories(scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scenes PUBLIC fluid::fluid coupling box2d::box2d)

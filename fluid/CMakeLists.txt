@@ -1,6 +1,7 @@
 # Core library `fluid`: no Box2D header anywhere below this folder.
 add_library(fluid
   src/world.cpp
+  src/world_energy.cpp
   src/world_validation.cpp
   src/world_objects.cpp
   src/spring_store.cpp

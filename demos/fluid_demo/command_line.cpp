@@ -21,7 +21,7 @@ bool parseInt(const std::string& text, long long min, int& out) {
     return true;
 }
 
-bool parsePositiveSeconds(const std::string& text, float& out) {
+bool parsePositive(const std::string& text, float& out) {
     if (text.empty()) return false;
     errno = 0;
     char* end = nullptr;
@@ -51,6 +51,7 @@ std::string helpText() {
         "                    water_wheel, fed by a nozzle, takes N as a cap hint: spacing 0.02 sqrt(6000/N) m)\n"
         "  --threads T       worker threads, T >= 1 (accepted; the library has no threads yet)\n"
         "  --crates N        crates in floating_crates, N >= 0 (default 6; other scenes ignore it)\n"
+        "  --stiffness-scale X  factor X > 0 on the solver's automatic stiffness (default 1)\n"
         "  --frames DIR      write PNG images DIR/<scene>_00000.png, ... (DIR is created if missing);\n"
         "                    image k shows the state after k * N steps (image 0: the initial state),\n"
         "                    with the outlines of the scene's Box2D fixtures\n"
@@ -96,7 +97,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
         }
         const bool takesValue = flag == "--scene" || flag == "--steps" || flag == "--dt" ||
                                 flag == "--substeps" || flag == "--particles" || flag == "--threads" ||
-                                flag == "--crates" || flag == "--frames" || flag == "--every" || flag == "--preset";
+                                flag == "--crates" || flag == "--stiffness-scale" || flag == "--frames" || flag == "--every" || flag == "--preset";
         const bool isSwitch =
             flag == "--help" || flag == "-h" || flag == "--list" || flag == "--json" || flag == "--no-springs";
         if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
@@ -120,7 +121,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
         } else if (flag == "--steps") {
             if (!parseInt(value, 0, o.steps)) return fail("--steps must be an integer >= 0 (got " + value + ")");
         } else if (flag == "--dt") {
-            if (!parsePositiveSeconds(value, o.dt))
+            if (!parsePositive(value, o.dt))
                 return fail("--dt must be a positive number of seconds (got " + value + ")");
         } else if (flag == "--substeps") {
             if (!parseInt(value, 0, o.substeps))
@@ -131,6 +132,9 @@ ParseResult parseCommandLine(int argc, char** argv) {
             if (!parseInt(value, 1, o.threads)) return fail("--threads must be an integer >= 1 (got " + value + ")");
         } else if (flag == "--crates") {
             if (!parseInt(value, 0, o.crates)) return fail("--crates must be an integer >= 0 (got " + value + ")");
+        } else if (flag == "--stiffness-scale") {
+            if (!parsePositive(value, o.stiffnessScale))
+                return fail("--stiffness-scale must be a positive number (got " + value + ")");
         } else if (flag == "--frames") {
             if (value.empty()) return fail("--frames needs a folder name");
             o.framesDir = value;

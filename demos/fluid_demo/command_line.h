@@ -17,6 +17,7 @@ struct DemoOptions {
     int particles = 0;     ///< 0 = the scene's default
     int threads = 1;
     int crates = -1;       ///< crates of scenes with crates; -1 = the scene's default
+    float stiffnessScale = 1.0f;  ///< factor on the solver's automatic stiffness
     bool noSprings = false;  ///< --no-springs: spring objects become plain fluid
     std::string framesDir; ///< empty = no images
     int every = 1;         ///< write an image every N steps

@@ -24,6 +24,7 @@ scenes::SceneOptions sceneOptions(const fluid_demo::DemoOptions& o) {
     s.threads = o.threads;
     s.crates = o.crates;
     s.noSprings = o.noSprings;
+    s.stiffnessScale = o.stiffnessScale;
     s.preset = o.preset;
     return s;
 }

@@ -88,6 +88,8 @@ fluid::WorldDef Scene::worldDef(float spacing) const {
     fluid::WorldDef def;
     def.particleSpacing = spacing;
     def.solver.substeps = options_.substeps;
+    def.solver.stiffnessScale = options_.stiffnessScale;
+    def.origin = fluid::Vec2d{options_.originX, options_.originY};
     return def;
 }
 

@@ -77,6 +77,15 @@ public:
     /// Writes the scene's own figures as one JSON object (the `metrics` of fluid-demo's summary).
     virtual void writeMetrics(JsonWriter& json) const = 0;
 
+    /// Gravity of every scene, along y [m/s^2].
+    static constexpr float kGravity = -9.81f;
+
+    /// Simulated time until which the scene itself does work on fluid and bodies (spawning into a body,
+    /// driving a kinematic one) [s]; after it, the mechanical energy may only fall. 0 = from the start.
+    virtual double externalWorkUntil() const { return 0.0; }
+    /// Height potential energy is measured from: the tank's floor [m].
+    double energyReference() const { return bounds_.tank.lower.y; }
+
     /// Builds a scene of type S (a Scene subclass constructible from SceneOptions).
     template <class S>
     static fluid::Result<std::unique_ptr<Scene>> make(const SceneOptions& options) {
@@ -110,7 +119,6 @@ protected:
     /// Creates the scene's world; fails with the library's message.
     fluid::Status createWorld(const fluid::WorldDef& def);
     /// Gravity of the b2World of a scene with bodies [m/s^2] (the coupled fluid takes it from there).
-    static constexpr float kGravity = -9.81f;
     /// Creates the scene's b2World (gravity (0, kGravity)) and a coupling::CoupledWorld on it from def;
     /// world() is then the coupled fluid and every frame calls CoupledWorld::step. Fails with the
     /// library's message.

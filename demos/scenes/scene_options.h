@@ -17,6 +17,12 @@ struct SceneOptions {
     int threads = 1;
     /// Number of rigid crates for scenes with crates (floating_crates), >= 0; -1 = the scene's default.
     int crates = -1;
+    /// Factor on the solver's automatic stiffness (SolverDef::stiffnessScale), > 0.
+    float stiffnessScale = 1.0f;
+    /// Where the fluid world's local origin lies in the game's coordinates (WorldDef::origin) [m]: a
+    /// scene far from zero keeps the same local numbers.
+    double originX = 0.0;
+    double originY = 0.0;
     /// Build spring objects as plain fluid (same particles, no springs), to measure what springs cost.
     bool noSprings = false;
     /// Name of a library preset ("fast", "balanced", "accurate"); empty = none. Stored; a no-op until presets exist.

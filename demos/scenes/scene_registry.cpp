@@ -5,6 +5,10 @@
 #include "scenes/dough_press.h"
 #include "scenes/floating_crates.h"
 #include "scenes/goo_pour.h"
+#include "scenes/heavy_crate.h"
+#include "scenes/jelly_squeeze.h"
+#include "scenes/projectile.h"
+#include "scenes/spawn_overlap.h"
 #include "scenes/jelly_drop.h"
 #include "scenes/pool_at_rest.h"
 #include "scenes/stirred_pool.h"
@@ -34,6 +38,14 @@ const std::vector<SceneInfo>& sceneList() {
          &Scene::make<DoughPress>},
         {"goo_pour", "viscoelastic goo poured from a nozzle onto a 30 degree slope; spring count over time",
          &Scene::make<GooPour>},
+        {"heavy_crate", "stress: a crate 1000x denser than the water dropped into a pool; it must reach the floor",
+         &Scene::make<HeavyCrate>},
+        {"projectile", "stress: a dense ball fired at 40 m/s into a pool; no particle tunnels through it",
+         &Scene::make<Projectile>},
+        {"jelly_squeeze", "stress: an elastic jelly block squashed between a static pedestal and a heavy lid",
+         &Scene::make<JellySqueeze>},
+        {"spawn_overlap", "stress: a 100 x 100 particle block spawned over a dynamic box",
+         &Scene::make<SpawnOverlap>},
     };
     return list;
 }

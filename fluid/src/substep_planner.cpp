@@ -55,7 +55,7 @@ SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& p
 
     const float gEffective = std::max(g, kReferenceGravity);
     const float depthForStiffness = std::max(p.depth, kMinDepthInRadii * radius);
-    p.autoStiffness = compressionC * gEffective * depthForStiffness /
+    p.autoStiffness = solver.stiffnessScale * compressionC * gEffective * depthForStiffness /
                       (static_cast<float>(solver.relaxationIterations) * solver.targetDensityError * radius);
 
     if (solver.substeps > 0) {

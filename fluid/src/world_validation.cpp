@@ -79,6 +79,7 @@ Status validateWorldDef(const WorldDef& d) {
         .atLeast("WorldDef.solver.maxSubsteps", d.solver.maxSubsteps, 1)
         .atLeast("WorldDef.solver.relaxationIterations", d.solver.relaxationIterations, 1)
         .positive("WorldDef.solver.targetDensityError", d.solver.targetDensityError)
+        .positive("WorldDef.solver.stiffnessScale", d.solver.stiffnessScale)
         .positive("WorldDef.solver.stabilityLimit", d.solver.stabilityLimit)
         .positive("WorldDef.solver.maxMoveFraction", d.solver.maxMoveFraction);
     if (d.container.enabled) {

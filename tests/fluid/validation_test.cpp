@@ -39,6 +39,7 @@ TEST_CASE("bad world defs are rejected naming the field", "[fluid][validation]")
     rejects([](WorldDef& d) { d.solver.relaxationIterations = 0; }, "relaxationIterations");
     rejects([](WorldDef& d) { d.solver.targetDensityError = 0.0f; }, "targetDensityError");
     rejects([](WorldDef& d) { d.solver.stabilityLimit = kNaN; }, "stabilityLimit");
+    rejects([](WorldDef& d) { d.solver.stiffnessScale = 0.0f; }, "stiffnessScale");
     rejects([](WorldDef& d) { d.solver.maxMoveFraction = -0.1f; }, "maxMoveFraction");
     rejects([](WorldDef& d) { d.container.enabled = true; d.container.box = Aabb{{0, 0}, {0.01f, 1}}; }, "container.box");
     rejects([](WorldDef& d) { d.container.enabled = true; d.container.box = Aabb{{0, 0}, {1, 1}}; d.container.friction = -1; },

@@ -157,6 +157,12 @@ public:
     /// P + PNear = k (rho - rho0) + kNear rhoNear, with the stiffness of the last step [m/s^2].
     void computePressures(std::vector<float>& out) const;
 
+    /// Elastic energy stored in the springs at the current positions, per metre of depth [J/m]:
+    /// sum mu k_eff (r - L)^2 / 2, mu the pair's reduced mass. Kinetic plus gravitational plus this is
+    /// the mechanical energy a stress test watches. (The fluid's compression has no such potential to
+    /// add: its stiffness is re-chosen every step from the fluid's depth.) A query, O(springs).
+    double computeSpringEnergy() const;
+
     /// Profile of the last step.
     const StepProfile& profile() const;
     /// Simulated time so far [s].

@@ -27,6 +27,9 @@ struct SolverDef {
     int relaxationIterations = 1;
     /// Mean compression |rho/rho0 - 1| that automatic stiffness aims at in the deepest column [-].
     float targetDensityError = 0.01f;
+    /// Factor on the automatic stiffness (materials with their own stiffness keep it); > 1 compresses
+    /// less and, adaptive, takes more substeps; the stability limit still caps it [-].
+    float stiffnessScale = 1.0f;
     /// Largest dimensionless stiffness kappa = k dt^2 / h per substep; substeps are added (adaptive)
     /// or the stiffness is capped (fixed substeps, or at maxSubsteps) to stay below it [-].
     float stabilityLimit = 0.08f;

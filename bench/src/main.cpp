@@ -1,0 +1,131 @@
+// fluid-bench: run time against error, scaling and stability of the fluid (issue 5). Subcommands print
+// a table on stdout, write CSV and a PNG plot to --out (default bench/results), progress on stderr.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "machine_info.h"
+#include "stress.h"
+#include "stress_report.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: fluid-bench COMMAND [flags]\n"
+    "\n"
+    "commands:\n"
+    "  stress    stability matrix: frame dt x stiffness scale x stress scenes; finite, escaped, inside\n"
+    "            bodies, peak kinetic energy, energy growth\n"
+    "\n"
+    "flags:\n"
+    "  --out DIR             folder for CSV and PNG (default bench/results)\n"
+    "  --check               stress: print a FAIL line per failing cell and exit 1 if any fails\n"
+    "  --dt LIST             stress: comma-separated frame lengths, as 1/N or seconds (default 1/30,1/60,1/120,1/240)\n"
+    "  --stiffness LIST      stress: comma-separated stiffness scales (default 0.5,1,4)\n"
+    "  --columns LIST        stress: comma-separated column names (default all)\n"
+    "  --time-scale X        stress: factor on each cell's simulated time (default 1)\n"
+    "  --particle-scale X    stress: factor on each cell's particle count (default 1)\n"
+    "  --help                this text\n"
+    "\n"
+    "Exit status: 0 ok, 1 a check failed, 2 bad command line.\n";
+
+int usageError(const std::string& message) {
+    std::cerr << "fluid-bench: " << message << "\n" << "run fluid-bench --help for the flags\n";
+    return 2;
+}
+
+bool parseNumber(const std::string& text, double& out) {
+    if (text.empty()) return false;
+    char* end = nullptr;
+    if (text.rfind("1/", 0) == 0) {
+        const double n = std::strtod(text.c_str() + 2, &end);
+        if (*end != '\0' || !(n > 0.0)) return false;
+        out = 1.0 / n;
+        return true;
+    }
+    out = std::strtod(text.c_str(), &end);
+    return *end == '\0' && out > 0.0 && out < 1e30;
+}
+
+bool parseList(const std::string& text, std::vector<float>& out) {
+    out.clear();
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+        double value;
+        if (!parseNumber(item, value)) return false;
+        out.push_back(static_cast<float>(value));
+    }
+    return !out.empty();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) return usageError("missing command");
+    const std::string command = argv[1];
+    if (command == "--help" || command == "-h" || command == "help") {
+        std::cout << kUsage;
+        return 0;
+    }
+    std::string out = "bench/results";
+    bool check = false;
+    bench::StressOptions stress;
+    std::vector<std::string> columnNames;
+    for (int i = 2; i < argc; ++i) {
+        const std::string flag = argv[i];
+        auto value = [&](std::string& v) {
+            if (i + 1 >= argc) return false;
+            v = argv[++i];
+            return true;
+        };
+        std::string v;
+        double number;
+        if (flag == "--help" || flag == "-h") {
+            std::cout << kUsage;
+            return 0;
+        } else if (flag == "--check") {
+            check = true;
+        } else if (flag == "--out") {
+            if (!value(out) || out.empty()) return usageError("--out needs a folder");
+        } else if (flag == "--dt") {
+            if (!value(v) || !parseList(v, stress.dts)) return usageError("--dt needs positive lengths like 1/60,0.01");
+        } else if (flag == "--stiffness") {
+            if (!value(v) || !parseList(v, stress.stiffness))
+                return usageError("--stiffness needs positive factors like 0.5,1,4");
+        } else if (flag == "--columns") {
+            if (!value(v)) return usageError("--columns needs names");
+            std::stringstream in(v);
+            for (std::string name; std::getline(in, name, ',');) columnNames.push_back(name);
+        } else if (flag == "--time-scale") {
+            if (!value(v) || !parseNumber(v, number)) return usageError("--time-scale needs a positive number");
+            stress.timeScale = number;
+        } else if (flag == "--particle-scale") {
+            if (!value(v) || !parseNumber(v, number)) return usageError("--particle-scale needs a positive number");
+            stress.particleScale = number;
+        } else {
+            return usageError("unknown flag " + flag);
+        }
+    }
+    const bench::MachineInfo machine = bench::machineInfo();
+    std::cerr << "fluid-bench " << command << " on " << bench::describe(machine) << "\n";
+
+    if (command == "stress") {
+        for (const std::string& name : columnNames) {
+            bool found = false;
+            for (const bench::StressColumn& c : bench::defaultStressColumns()) {
+                if (c.name == name) {
+                    stress.columns.push_back(c);
+                    found = true;
+                }
+            }
+            if (!found) return usageError("--columns: unknown column '" + name + "'");
+        }
+        const std::vector<bench::StressCell> cells = bench::runStressMatrix(stress);
+        const int failures = bench::reportStress(cells, out, machine, check);
+        return check && failures > 0 ? 1 : 0;
+    }
+    return usageError("unknown command '" + command + "'");
+}
