@@ -7,6 +7,8 @@ add_executable(fluid-bench
   src/plot.cpp
   src/stress.cpp
   src/stress_report.cpp
+  src/scaling.cpp
+  src/scaling_report.cpp
 )
 target_link_libraries(fluid-bench PRIVATE scenes)
 target_compile_definitions(fluid-bench PRIVATE FLUID_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

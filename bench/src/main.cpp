@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "machine_info.h"
+#include "scaling.h"
+#include "scaling_report.h"
 #include "stress.h"
 #include "stress_report.h"
 
@@ -17,6 +19,8 @@ const char* kUsage =
     "usage: fluid-bench COMMAND [flags]\n"
     "\n"
     "commands:\n"
+    "  scaling   ms per step (adaptive substeps) and per substep (fixed) against particle count for\n"
+    "            dam_break and floating_crates with 20 crates; per-pass ns; heap bytes per particle\n"
     "  stress    stability matrix: frame dt x stiffness scale x stress scenes; finite, escaped, inside\n"
     "            bodies, peak kinetic energy, energy growth\n"
     "\n"
@@ -28,6 +32,7 @@ const char* kUsage =
     "  --columns LIST        stress: comma-separated column names (default all)\n"
     "  --time-scale X        stress: factor on each cell's simulated time (default 1)\n"
     "  --particle-scale X    stress: factor on each cell's particle count (default 1)\n"
+    "  --sizes LIST          scaling: comma-separated particle counts (default 5000,10000,20000,50000,100000)\n"
     "  --help                this text\n"
     "\n"
     "Exit status: 0 ok, 1 a check failed, 2 bad command line.\n";
@@ -73,6 +78,7 @@ int main(int argc, char** argv) {
     std::string out = "bench/results";
     bool check = false;
     bench::StressOptions stress;
+    bench::ScalingOptions scaling;
     std::vector<std::string> columnNames;
     for (int i = 2; i < argc; ++i) {
         const std::string flag = argv[i];
@@ -99,6 +105,11 @@ int main(int argc, char** argv) {
             if (!value(v)) return usageError("--columns needs names");
             std::stringstream in(v);
             for (std::string name; std::getline(in, name, ',');) columnNames.push_back(name);
+        } else if (flag == "--sizes") {
+            std::vector<float> sizes;
+            if (!value(v) || !parseList(v, sizes)) return usageError("--sizes needs particle counts like 5000,20000");
+            scaling.sizes.clear();
+            for (float n : sizes) scaling.sizes.push_back(static_cast<int>(n));
         } else if (flag == "--time-scale") {
             if (!value(v) || !parseNumber(v, number)) return usageError("--time-scale needs a positive number");
             stress.timeScale = number;
@@ -126,6 +137,10 @@ int main(int argc, char** argv) {
         const std::vector<bench::StressCell> cells = bench::runStressMatrix(stress);
         const int failures = bench::reportStress(cells, out, machine, check);
         return check && failures > 0 ? 1 : 0;
+    }
+    if (command == "scaling") {
+        bench::reportScaling(bench::runScaling(scaling), out, machine);
+        return 0;
     }
     return usageError("unknown command '" + command + "'");
 }
