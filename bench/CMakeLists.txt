@@ -9,6 +9,9 @@ add_executable(fluid-bench
   src/stress_report.cpp
   src/scaling.cpp
   src/scaling_report.cpp
+  src/pareto.cpp
+  src/pareto_report.cpp
+  src/soak.cpp
 )
 target_link_libraries(fluid-bench PRIVATE scenes)
 target_compile_definitions(fluid-bench PRIVATE FLUID_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
@@ -23,4 +26,6 @@ if(FLUID_BUILD_TESTS)
   add_test(NAME "stress matrix, trimmed" COMMAND fluid-bench stress --check --dt 1/30,1/240 --stiffness 1
            --time-scale 0.5 --out ${CMAKE_BINARY_DIR}/stress-trimmed)
   set_tests_properties("stress matrix, trimmed" PROPERTIES LABELS stress TIMEOUT 600)
+  add_test(NAME "soak, short" COMMAND fluid-bench soak --check --steps 1500 --out ${CMAKE_BINARY_DIR}/soak-short)
+  set_tests_properties("soak, short" PROPERTIES LABELS stress TIMEOUT 600)
 endif()

@@ -31,6 +31,8 @@ add_library(scenes STATIC
   scenes/projectile.cpp
   scenes/jelly_squeeze.cpp
   scenes/spawn_overlap.cpp
+  scenes/zero_gravity.cpp
+  scenes/soak_tank.cpp
 )
 target_include_directories(scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scenes PUBLIC fluid::fluid coupling box2d::box2d)

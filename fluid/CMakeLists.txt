@@ -2,6 +2,7 @@
 add_library(fluid
   src/world.cpp
   src/world_energy.cpp
+  src/presets.cpp
   src/world_validation.cpp
   src/world_objects.cpp
   src/spring_store.cpp

@@ -1,5 +1,6 @@
 // fluid-bench: run time against error, scaling and stability of the fluid (issue 5). Subcommands print
 // a table on stdout, write CSV and a PNG plot to --out (default bench/results), progress on stderr.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -8,8 +9,11 @@
 #include <vector>
 
 #include "machine_info.h"
+#include "pareto.h"
+#include "pareto_report.h"
 #include "scaling.h"
 #include "scaling_report.h"
+#include "soak.h"
 #include "stress.h"
 #include "stress_report.h"
 
@@ -21,6 +25,10 @@ const char* kUsage =
     "commands:\n"
     "  scaling   ms per step (adaptive substeps) and per substep (fixed) against particle count for\n"
     "            dam_break and floating_crates with 20 crates; per-pass ns; heap bytes per particle\n"
+    "  pareto    run time against error: an error-target, relaxation-sweep and substep-cap sweep over\n"
+    "            pool_at_rest, dam_break, floating_crates, jelly_drop and zero_gravity; the presets\n"
+    "  soak      a long run of soak_tank (default 100,000 steps): finite, in the tank, energy bounded,\n"
+    "            heap flat\n"
     "  stress    stability matrix: frame dt x stiffness scale x stress scenes; finite, escaped, inside\n"
     "            bodies, peak kinetic energy, energy growth\n"
     "\n"
@@ -33,6 +41,7 @@ const char* kUsage =
     "  --time-scale X        stress: factor on each cell's simulated time (default 1)\n"
     "  --particle-scale X    stress: factor on each cell's particle count (default 1)\n"
     "  --sizes LIST          scaling: comma-separated particle counts (default 5000,10000,20000,50000,100000)\n"
+    "  --steps N             soak: steps to run (default 100000)\n"
     "  --help                this text\n"
     "\n"
     "Exit status: 0 ok, 1 a check failed, 2 bad command line.\n";
@@ -79,6 +88,7 @@ int main(int argc, char** argv) {
     bool check = false;
     bench::StressOptions stress;
     bench::ScalingOptions scaling;
+    bench::SoakOptions soak;
     std::vector<std::string> columnNames;
     for (int i = 2; i < argc; ++i) {
         const std::string flag = argv[i];
@@ -110,6 +120,11 @@ int main(int argc, char** argv) {
             if (!value(v) || !parseList(v, sizes)) return usageError("--sizes needs particle counts like 5000,20000");
             scaling.sizes.clear();
             for (float n : sizes) scaling.sizes.push_back(static_cast<int>(n));
+        } else if (flag == "--steps") {
+            if (!value(v) || !parseNumber(v, number) || number < 1 || number > 1e9)
+                return usageError("--steps needs a positive whole number");
+            soak.steps = static_cast<int>(number);
+            soak.every = std::max(1, std::min(soak.every, soak.steps / 10));
         } else if (flag == "--time-scale") {
             if (!value(v) || !parseNumber(v, number)) return usageError("--time-scale needs a positive number");
             stress.timeScale = number;
@@ -137,6 +152,14 @@ int main(int argc, char** argv) {
         const std::vector<bench::StressCell> cells = bench::runStressMatrix(stress);
         const int failures = bench::reportStress(cells, out, machine, check);
         return check && failures > 0 ? 1 : 0;
+    }
+    if (command == "pareto") {
+        bench::reportPareto(bench::runPareto(bench::defaultParetoSweep(), bench::ParetoOptions{}), out, machine);
+        return 0;
+    }
+    if (command == "soak") {
+        const bool passed = bench::reportSoak(bench::runSoak(soak), out, machine, check);
+        return check && !passed ? 1 : 0;
     }
     if (command == "scaling") {
         bench::reportScaling(bench::runScaling(scaling), out, machine);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <fluid/presets.h>
+
 #include "scenes/scene_registry.h"
 
 namespace fluid_demo {
@@ -33,7 +35,10 @@ bool parsePositive(const std::string& text, float& out) {
     return true;
 }
 
-bool isPreset(const std::string& name) { return name == "fast" || name == "balanced" || name == "accurate"; }
+bool isPreset(const std::string& name) {
+    fluid::SolverPreset preset;
+    return fluid::presetFromName(name.c_str(), preset);
+}
 
 }  // namespace
 
@@ -56,7 +61,7 @@ std::string helpText() {
         "                    image k shows the state after k * N steps (image 0: the initial state),\n"
         "                    with the outlines of the scene's Box2D fixtures\n"
         "  --every N         with --frames: an image every N steps, N >= 1 (default 1)\n"
-        "  --preset NAME     fast, balanced or accurate (accepted; a no-op until the library has presets)\n"
+        "  --preset NAME     solver preset fast, balanced or accurate (fluid::solverPreset; default: SolverDef's defaults)\n"
         "  --no-springs      build the scene's spring objects as plain fluid (same particles), to\n"
         "                    measure what springs cost\n"
         "  --json            print one JSON object with the run's figures as the last line on stdout\n"

@@ -21,7 +21,7 @@ struct DemoOptions {
     bool noSprings = false;  ///< --no-springs: spring objects become plain fluid
     std::string framesDir; ///< empty = no images
     int every = 1;         ///< write an image every N steps
-    std::string preset;    ///< "fast", "balanced" or "accurate"; stored, a no-op until presets exist
+    std::string preset;    ///< "fast", "balanced" or "accurate" (fluid::solverPreset); empty = SolverDef defaults
 };
 
 /// Outcome of parsing: ok, or the message for stderr (fluid-demo then exits with status 2).

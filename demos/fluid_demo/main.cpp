@@ -56,9 +56,6 @@ int main(int argc, char** argv) {
     scenes::Scene& scene = *created.value;
     const int steps = options.steps >= 0 ? options.steps : scene.defaultSteps();
     scene.planSteps(steps);
-    if (!options.preset.empty())
-        std::fprintf(stderr, "fluid-demo: preset %s accepted; the library has no presets yet (no effect)\n",
-                     options.preset.c_str());
 
     std::unique_ptr<fluid_demo::FrameWriter> frames;
     std::string error;

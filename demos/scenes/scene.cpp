@@ -9,6 +9,7 @@
 
 #include <box2d/box2d.h>
 #include <coupling/coupled_world.h>
+#include <fluid/presets.h>
 
 #include "scenes/body_queries.h"
 
@@ -24,6 +25,9 @@ fluid::Status checkOptions(const SceneOptions& o) {
         return fluid::Status::error("SceneOptions.substeps must be >= 0 (got " + std::to_string(o.substeps) + ")");
     if (o.threads < 0)
         return fluid::Status::error("SceneOptions.threads must be >= 0 (got " + std::to_string(o.threads) + ")");
+    fluid::SolverPreset preset;
+    if (!o.preset.empty() && !fluid::presetFromName(o.preset.c_str(), preset))
+        return fluid::Status::error("SceneOptions.preset must be fast, balanced or accurate (got " + o.preset + ")");
     if (o.crates < -1)
         return fluid::Status::error("SceneOptions.crates must be >= 0, or -1 for the scene's default (got " +
                                     std::to_string(o.crates) + ")");
@@ -87,8 +91,10 @@ float Scene::latticeSpacing(float area, int particles, float length) {
 fluid::WorldDef Scene::worldDef(float spacing) const {
     fluid::WorldDef def;
     def.particleSpacing = spacing;
-    def.solver.substeps = options_.substeps;
-    def.solver.stiffnessScale = options_.stiffnessScale;
+    fluid::SolverPreset preset;
+    def.solver = fluid::presetFromName(options_.preset.c_str(), preset) ? fluid::solverPreset(preset) : options_.solver;
+    if (options_.substeps > 0) def.solver.substeps = options_.substeps;
+    def.solver.stiffnessScale *= options_.stiffnessScale;
     def.origin = fluid::Vec2d{options_.originX, options_.originY};
     return def;
 }

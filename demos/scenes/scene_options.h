@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <fluid/world_def.h>
+
 namespace scenes {
 
 /// What a caller may ask of a scene. Every scene accepts every option; one that does not apply is ignored.
@@ -11,13 +13,15 @@ struct SceneOptions {
     int particles = 0;
     /// Frame length passed to every World::step [s], > 0.
     float dt = 1.0f / 60.0f;
-    /// Substeps per frame: 0 = the solver's adaptive choice, else a fixed count.
+    /// The solver settings every scene's world starts from (a preset's, or a benchmark's sweep point).
+    fluid::SolverDef solver;
+    /// Substeps per frame: 0 = keep solver.substeps (adaptive unless it says otherwise), else a fixed count.
     int substeps = 0;
     /// Worker threads. Accepted and stored; the library has no threads yet.
     int threads = 1;
     /// Number of rigid crates for scenes with crates (floating_crates), >= 0; -1 = the scene's default.
     int crates = -1;
-    /// Factor on the solver's automatic stiffness (SolverDef::stiffnessScale), > 0.
+    /// Factor on the solver's automatic stiffness (SolverDef::stiffnessScale), > 0; multiplies solver's.
     float stiffnessScale = 1.0f;
     /// Where the fluid world's local origin lies in the game's coordinates (WorldDef::origin) [m]: a
     /// scene far from zero keeps the same local numbers.
@@ -25,7 +29,8 @@ struct SceneOptions {
     double originY = 0.0;
     /// Build spring objects as plain fluid (same particles, no springs), to measure what springs cost.
     bool noSprings = false;
-    /// Name of a library preset ("fast", "balanced", "accurate"); empty = none. Stored; a no-op until presets exist.
+    /// Name of a library preset ("fast", "balanced", "accurate"): the scene's solver is fluid::solverPreset
+    /// of it instead of `solver`; empty = use `solver`.
     std::string preset;
 };
 

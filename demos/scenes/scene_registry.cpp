@@ -8,11 +8,13 @@
 #include "scenes/heavy_crate.h"
 #include "scenes/jelly_squeeze.h"
 #include "scenes/projectile.h"
+#include "scenes/soak_tank.h"
 #include "scenes/spawn_overlap.h"
 #include "scenes/jelly_drop.h"
 #include "scenes/pool_at_rest.h"
 #include "scenes/stirred_pool.h"
 #include "scenes/water_wheel.h"
+#include "scenes/zero_gravity.h"
 
 namespace scenes {
 
@@ -46,6 +48,10 @@ const std::vector<SceneInfo>& sceneList() {
          &Scene::make<JellySqueeze>},
         {"spawn_overlap", "stress: a 100 x 100 particle block spawned over a dynamic box",
          &Scene::make<SpawnOverlap>},
+        {"soak_tank", "long-run scene: a stirred pool with a floating and a sinking crate and a jelly block",
+         &Scene::make<SoakTank>},
+        {"zero_gravity", "two water discs colliding in open space without gravity; drift of the total momentum",
+         &Scene::make<ZeroGravity>},
     };
     return list;
 }
