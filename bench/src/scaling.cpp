@@ -4,18 +4,11 @@
 #include <algorithm>
 #include <cstdio>
 
-#include <malloc.h>
-
+#include "heap_usage.h"
 #include "scenes/scene_registry.h"
 
 namespace bench {
 namespace {
-
-// Bytes the C heap holds now (small blocks plus mmapped large ones; glibc).
-double heapBytes() {
-    const struct mallinfo2 m = mallinfo2();
-    return double(m.uordblks) + double(m.hblkhd);
-}
 
 double median(std::vector<double> v) {
     if (v.empty()) return 0.0;
@@ -29,7 +22,7 @@ ScalingPoint measure(const std::string& name, int particles, int fixedSubsteps, 
     point.scene = name;
     point.requestedParticles = particles;
     point.fixedSubsteps = fixedSubsteps;
-    const double heapBefore = heapBytes();
+    const double heapBefore = heapBytesInUse();
     scenes::SceneOptions options;
     options.particles = particles;
     options.substeps = fixedSubsteps;
@@ -48,7 +41,7 @@ ScalingPoint measure(const std::string& name, int particles, int fixedSubsteps, 
         }
     }
     point.particles = scene.world().particleCount();
-    point.bytesPerParticle = (heapBytes() - heapBefore) / std::max(1, point.particles);
+    point.bytesPerParticle = (heapBytesInUse() - heapBefore) / std::max(1, point.particles);
     std::vector<double> ms;
     double substeps = 0.0, passMs[fluid::kPassCount] = {};
     for (int k = 0; k < o.timedFrames; ++k) {

@@ -7,22 +7,13 @@
 #include <iostream>
 #include <sstream>
 
-#include <malloc.h>
-
 #include "csv_table.h"
+#include "heap_usage.h"
 #include "plot.h"
 #include "scenes/energy.h"
 #include "scenes/scene_registry.h"
 
 namespace bench {
-namespace {
-
-double heapBytes() {
-    const struct mallinfo2 m = mallinfo2();
-    return double(m.uordblks) + double(m.hblkhd);
-}
-
-}  // namespace
 
 SoakResult runSoak(const SoakOptions& o) {
     SoakResult result;
@@ -52,14 +43,14 @@ SoakResult runSoak(const SoakOptions& o) {
         if (!std::isfinite(e.total())) result.finite = false;
         if (step <= settleSteps) result.settledEnergyPeak = std::max(result.settledEnergyPeak, e.total());
         else result.energyPeak = std::max(result.energyPeak, e.total());
-        if (step == settleSteps) result.settledHeap = heapBytes();
+        if (step == settleSteps) result.settledHeap = heapBytesInUse();
         if (!sample) continue;
         SoakSample s;
         s.step = step;
         s.time = scene.world().time();
         s.energy = e.total();
         s.kinetic = e.kinetic();
-        s.heapBytes = heapBytes();
+        s.heapBytes = heapBytesInUse();
         s.escaped = scene.measures().lastEscaped();
         s.insideBodies = scene.lastInsideBodies();
         const int since = result.samples.empty() ? step : step - result.samples.back().step;
@@ -70,7 +61,7 @@ SoakResult runSoak(const SoakOptions& o) {
                      s.time, s.energy, s.heapBytes / 1e6, s.msPerStep);
         if (!result.finite) break;
     }
-    result.finalHeap = heapBytes();
+    result.finalHeap = heapBytesInUse();
     result.finite = result.finite && scene.measures().finite();
     result.maxEscaped = scene.measures().maxEscaped();
     result.maxInsideBodies = scene.maxInsideBodies();
