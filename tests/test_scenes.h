@@ -19,6 +19,21 @@ inline std::unique_ptr<fluid::World> makeWorld(const fluid::WorldDef& def,
     return std::move(created.value);
 }
 
+/// Particles World::fillBox puts in a width x height box at the given spacing: the fluid's triangular
+/// lattice has rows sqrt(sqrt(3)/2) s apart and sites s / sqrt(sqrt(3)/2) apart along a row; rows start
+/// half a row above the bottom, sites a quarter (even rows) or three quarters (odd rows) of a site from
+/// the left, and every site lies at least a quarter pitch inside the box.
+inline int boxFillCount(double width, double height, double spacing) {
+    const double rowPitch = std::sqrt(std::sqrt(3.0) / 2.0) * spacing, sitePitch = spacing * spacing / rowPitch;
+    const int rows = static_cast<int>(std::floor(height / rowPitch + 0.25 + 1e-4));
+    int count = 0;
+    for (int j = 0; j < rows; ++j) {
+        const double shift = j % 2 == 0 ? 0.25 : 0.75;
+        for (double x = shift * sitePitch; x <= width - 0.25 * sitePitch + 1e-4 * sitePitch; x += sitePitch) ++count;
+    }
+    return count;
+}
+
 /// Kinetic energy of all particles [J].
 inline double kineticEnergy(const fluid::World& w) {
     double e = 0.0;

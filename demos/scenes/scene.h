@@ -110,7 +110,7 @@ protected:
 
     /// Particles to aim at: options().particles, or defaultParticles() when that is 0.
     int particleTarget() const;
-    /// Spacing that puts about `particles` particles on a square lattice in a box of `area` [m^2], rounded
+    /// Spacing that puts about `particles` particles (one per spacing^2) in a box of `area` [m^2], rounded
     /// so that a whole number of spacings spans `length` [m] (a box side the scene needs filled exactly):
     /// length / round(length / sqrt(area / particles)).
     static float latticeSpacing(float area, int particles, float length);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hex_lattice.h"
+
 namespace fluid {
 namespace {
 constexpr int kTableSize = 128;
@@ -11,15 +13,17 @@ constexpr int kSamplesAlong = 400;  // midpoint rule along the surface
 }  // namespace
 
 void BoundaryKernel::build(float spacing, float radius) {
-    const double s = spacing, h = radius;
-    reach_ = static_cast<float>(h - 0.5 * s);
+    // Virtual particles on the triangular rest lattice (hex_lattice.h): rows rowPitch s apart, the first
+    // half a row below the surface, 1 / (sitePitch s) particles per unit length along each row.
+    const double s = spacing, h = radius, rows = HexLattice::rowPitch() * s, perLength = 1.0 / (HexLattice::sitePitch() * s);
+    reach_ = static_cast<float>(h - 0.5 * rows);
     table_.assign(kTableSize + 1, Weights{});
     inverseStep_ = kTableSize / reach_;
     for (int k = 0; k <= kTableSize; ++k) {
         const double d = reach_ * k / kTableSize;
         double w[4] = {0, 0, 0, 0};
         for (int row = 0;; ++row) {
-            const double y = d + 0.5 * s + row * s;  // depth of the virtual row below the particle
+            const double y = d + 0.5 * rows + row * rows;  // depth of the virtual row below the particle
             if (y >= h) break;
             const double half = std::sqrt(h * h - y * y);
             const double dx = 2.0 * half / kSamplesAlong;
@@ -27,7 +31,7 @@ void BoundaryKernel::build(float spacing, float radius) {
                 const double x = -half + (j + 0.5) * dx;
                 const double r = std::sqrt(x * x + y * y);
                 const double u = 1.0 - r / h;
-                const double weight = dx / s;  // virtual particles per unit length: 1 / s
+                const double weight = dx * perLength;
                 w[0] += weight * u * u;
                 w[1] += weight * u * u * u;
                 w[2] += weight * u * (y / r);

@@ -1,8 +1,10 @@
-// Square-lattice fills of shapes; see lattice_fill.h.
+// Triangular-lattice fills of shapes; see lattice_fill.h.
 #include "lattice_fill.h"
 
 #include <algorithm>
 #include <cmath>
+
+#include "hex_lattice.h"
 
 namespace fluid {
 namespace {
@@ -11,20 +13,27 @@ constexpr double kCountTolerance = 1e-4;
 }
 
 void latticeInBox(const Aabb& box, float spacing, std::vector<Vec2>& out) {
-    const double s = spacing;
-    const long nx = static_cast<long>(std::floor((double(box.upper.x) - box.lower.x) / s + kCountTolerance));
-    const long ny = static_cast<long>(std::floor((double(box.upper.y) - box.lower.y) / s + kCountTolerance));
-    for (long j = 0; j < ny; ++j)
+    // Every site at least a quarter pitch inside the box, in rows shifted alternately by a quarter and
+    // three quarters of a site: the block fills the box as far as the lattice allows.
+    const double rows = HexLattice::rowPitch() * spacing, sites = HexLattice::sitePitch() * spacing;
+    const double width = double(box.upper.x) - box.lower.x, height = double(box.upper.y) - box.lower.y;
+    const long ny = static_cast<long>(std::floor(height / rows + 0.25 + kCountTolerance));
+    for (long j = 0; j < ny; ++j) {
+        const double shift = (j % 2 == 0) ? 0.25 : 0.75;
+        const long nx = static_cast<long>(std::floor(width / sites - shift + 0.75 + kCountTolerance));
         for (long i = 0; i < nx; ++i)
-            out.push_back(Vec2{static_cast<float>(box.lower.x + (i + 0.5) * s),
-                               static_cast<float>(box.lower.y + (j + 0.5) * s)});
+            out.push_back(Vec2{static_cast<float>(box.lower.x + (double(i) + shift) * sites),
+                               static_cast<float>(box.lower.y + (double(j) + 0.5) * rows)});
+    }
 }
 
 void latticeInCircle(Vec2 center, float radius, float spacing, std::vector<Vec2>& out) {
-    const long reach = static_cast<long>(std::ceil(double(radius) / spacing));
+    const long reach = static_cast<long>(std::ceil(double(radius) / (HexLattice::rowPitch() * spacing))) + 1;
     for (long j = -reach; j <= reach; ++j)
-        for (long i = -reach; i <= reach; ++i) {
-            const double dx = double(i) * spacing, dy = double(j) * spacing;
+        for (long i = -reach - 1; i <= reach; ++i) {
+            double x, y;
+            HexLattice::site(i, j, x, y);
+            const double dx = x * spacing, dy = y * spacing;
             if (dx * dx + dy * dy < double(radius) * radius)
                 out.push_back(Vec2{static_cast<float>(center.x + dx), static_cast<float>(center.y + dy)});
         }

@@ -1,4 +1,4 @@
-// Square-lattice particle positions filling a box, a circle or a convex polygon at a given spacing.
+// Triangular-lattice particle positions (hex_lattice.h) filling a box, a circle or a convex polygon.
 #pragma once
 
 #include <vector>
@@ -7,10 +7,11 @@
 
 namespace fluid {
 
-/// Lattice sites at lower + (i + 1/2, j + 1/2) spacing that lie in the box (a box of W x H spacings
-/// gives exactly W x H particles, touching its edges the way a wall touches the fluid).
+/// Rows of sites at heights lower.y + (j + 1/2) rowPitch s; in each row, sites at lower.x +
+/// (i + 1/4) sitePitch s (even rows) or (i + 3/4) sitePitch s (odd rows); every site lies at least a
+/// quarter pitch inside the box, so the block meets its edges the way the fluid meets a wall.
 void latticeInBox(const Aabb& box, float spacing, std::vector<Vec2>& out);
-/// Lattice sites centred on the circle's centre whose distance to it is below the radius.
+/// Lattice sites (a row through the centre) whose distance to the centre is below the radius.
 void latticeInCircle(Vec2 center, float radius, float spacing, std::vector<Vec2>& out);
 /// Lattice sites of the polygon's bounding box that lie inside the convex polygon (either winding).
 void latticeInConvexPolygon(const Vec2* vertices, int count, float spacing, std::vector<Vec2>& out);

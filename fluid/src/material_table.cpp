@@ -4,23 +4,29 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hex_lattice.h"
+
 namespace fluid {
 
 LatticeSums computeLatticeSums(float radiusOverSpacing) {
     LatticeSums s;
     const int reach = static_cast<int>(std::ceil(radiusOverSpacing));
     double d = 0, dn = 0, a = 0, b = 0, e = 0;
-    for (int i = -reach; i <= reach; ++i) {
-        for (int j = -reach; j <= reach; ++j) {
+    // The triangular rest lattice (hex_lattice.h), in units of the spacing; rows are closer than s and
+    // sites farther, so twice the reach in sites covers the radius.
+    for (int i = -2 * reach; i <= 2 * reach; ++i) {
+        for (int j = -2 * reach; j <= 2 * reach; ++j) {
             if (i == 0 && j == 0) continue;
-            const double q = std::sqrt(double(i * i + j * j)) / radiusOverSpacing;
+            double px, py;
+            HexLattice::site(i, j, px, py);
+            const double q = std::sqrt(px * px + py * py) / radiusOverSpacing;
             if (q >= 1.0) continue;
             const double u = 1.0 - q;
             d += u * u;
             dn += u * u * u;
             a += u * q;
             b += u * u * q;
-            const double r2 = double(i * i + j * j), c2 = double(i * i) / r2;
+            const double r2 = px * px + py * py, c2 = px * px / r2;
             e += 0.5 * r2 * c2 * c2;
         }
     }

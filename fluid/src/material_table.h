@@ -8,7 +8,7 @@
 
 namespace fluid {
 
-/// Kernel sums over the neighbours of one particle of a square lattice of the world's spacing
+/// Kernel sums over the neighbours of one particle of the triangular rest lattice (hex_lattice.h)
 /// (Clavet's kernels, q = r / h, self excluded).
 struct LatticeSums {
     float density = 0.0f;      ///< sum (1 - q)^2: Clavet's density at rest

@@ -22,8 +22,8 @@ SolverDef solverPreset(SolverPreset preset) {
             break;
         case SolverPreset::accurate:
             d.targetDensityError = 0.005f;
-            d.relaxationIterations = 2;
-            d.maxSubsteps = 48;
+            d.relaxationIterations = 1;
+            d.maxSubsteps = 96;
             break;
     }
     return d;

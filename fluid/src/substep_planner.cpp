@@ -15,8 +15,9 @@ constexpr float kReferenceGravity = 9.81f;
 // Shallowest column the automatic stiffness assumes, in interaction radii: thin films and splashes
 // still need enough stiffness to keep their particles apart.
 constexpr float kMinDepthInRadii = 4.0f;
-// Springs per particle of an object at the default radius (the lattice neighbours within h), and the
-// largest summed spring stiffness dt^2 sum k one Gauss-Seidel pass over them takes stably.
+// Springs per particle assumed for the stability limit: the 18 rest-lattice neighbours within h at the
+// default radius, rounded up (a compressed object or goo has more), and the largest summed spring
+// stiffness dt^2 sum k one Gauss-Seidel pass over them takes stably.
 constexpr double kSpringsPerParticle = 20.0;
 constexpr double kSpringLimit = 0.5;
 }  // namespace

@@ -63,7 +63,8 @@ TEST_CASE("bodies destroyed between steps leave no trace", "[coupling]") {
     for (int i = 0; i < s.fluid().particleCount(); ++i) onShelf += s.fluid().positions()[i].y > 0.85f;
     REQUIRE(onShelf == s.fluid().particleCount());
     s.box2d->DestroyBody(shelf);
-    for (int k = 0; k < 40; ++k) REQUIRE(s.coupled->step(kFrame));
+    // 0.4 s to fall, then time for the splash up the tank's walls to fall back.
+    for (int k = 0; k < 90; ++k) REQUIRE(s.coupled->step(kFrame));
     int fallen = 0;
     for (int i = 0; i < s.fluid().particleCount(); ++i) fallen += s.fluid().positions()[i].y < 0.75f;
     CHECK(fallen == s.fluid().particleCount());

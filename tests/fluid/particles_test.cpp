@@ -21,13 +21,15 @@ std::unique_ptr<World> tank() {
 
 TEST_CASE("fills put particles on the lattice inside the shape", "[fluid][particles]") {
     auto w = tank();
-    CHECK(w->fillBox(Aabb{{0, 0}, {0.2f, 0.1f}}, FillDef{}).value == 50);
+    const int box = w->fillBox(Aabb{{0, 0}, {0.2f, 0.1f}}, FillDef{}).value;
+    CHECK(box == testing::boxFillCount(0.2, 0.1, 0.02));  // 9 sites in 5 rows
+    CHECK(std::fabs(box - 0.02 / 0.0004) <= 5);            // about area / spacing^2, less a partial row
     const int circle = w->fillCircle(Vec2{0.5f, 0.5f}, 0.1f, FillDef{}).value;
-    CHECK(std::fabs(circle - 3.14159 * 0.01 / 0.0004) < 6);  // area / spacing^2
+    CHECK(std::fabs(circle - 3.14159 * 0.01 / 0.0004) < 8);  // area / spacing^2
     const Vec2 triangle[] = {{0.0f, 0.5f}, {0.2f, 0.5f}, {0.0f, 0.7f}};
     const int tri = w->fillPolygon(triangle, 3, FillDef{}).value;
     CHECK(std::fabs(tri - 0.02 / 0.0004) <= 10);
-    for (int i = 50; i < 50 + circle; ++i) {
+    for (int i = box; i < box + circle; ++i) {
         const Vec2 p = w->positions()[i];
         CHECK(std::hypot(p.x - 0.5f, p.y - 0.5f) < 0.1f + 1e-6f);  // float rounding of the site
     }

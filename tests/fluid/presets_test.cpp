@@ -14,16 +14,17 @@ using namespace fluid;
 
 namespace {
 
-// Mean |rho / rho0 - 1| over the interior (2h from walls and floor, h below the surface) of a 1 m x
-// 0.5 m pool settled for 2 s under the given solver settings.
+// Mean |rho / rho0 - 1| over the interior (2h from walls and floor, h below the surface) of a pool
+// 0.5 m wide and 1 m deep settled for 2 s under the given solver settings. At this depth the fast
+// preset's 16-substep cap binds (balanced wants about 30 substeps).
 double settledCompression(const SolverDef& solver) {
     WorldDef def;
     def.particleSpacing = 0.0125f;
     def.solver = solver;
     def.container.enabled = true;
-    def.container.box = Aabb{{0.0f, 0.0f}, {1.0f, 1.0f}};
+    def.container.box = Aabb{{0.0f, 0.0f}, {0.5f, 1.5f}};
     std::unique_ptr<World> w = testing::makeWorld(def);
-    REQUIRE(w->fillBox(Aabb{{0.0f, 0.0f}, {1.0f, 0.5f}}, FillDef{}).value == 3200);
+    REQUIRE(w->fillBox(Aabb{{0.0f, 0.0f}, {0.5f, 1.0f}}, FillDef{}).value == testing::boxFillCount(0.5, 1.0, 0.0125));
     for (int k = 0; k < 120; ++k) REQUIRE(w->step(1.0f / 60.0f));
     std::vector<float> density;
     w->computeDensities(density);
@@ -34,7 +35,7 @@ double settledCompression(const SolverDef& solver) {
         REQUIRE(std::isfinite(p.x));
         REQUIRE(std::isfinite(p.y));
         REQUIRE(p.x >= 0.0f);
-        REQUIRE(p.x <= 1.0f);
+        REQUIRE(p.x <= 0.5f);
         REQUIRE(p.y >= 0.0f);
         surface = std::max(surface, p.y);
     }
@@ -42,7 +43,7 @@ double settledCompression(const SolverDef& solver) {
     int n = 0;
     for (int i = 0; i < w->particleCount(); ++i) {
         const Vec2 p = w->positions()[i];
-        if (p.x < 2 * h || p.x > 1.0f - 2 * h || p.y < 2 * h || p.y > surface - h) continue;
+        if (p.x < 2 * h || p.x > 0.5f - 2 * h || p.y < 2 * h || p.y > surface - h) continue;
         sum += std::fabs(density[static_cast<std::size_t>(i)] / w->restDensity(0) - 1.0f);
         ++n;
     }
@@ -69,7 +70,7 @@ TEST_CASE("presets order compression: fast compresses most, accurate least", "[f
     const double balanced = settledCompression(solverPreset(SolverPreset::balanced));
     const double accurate = settledCompression(solverPreset(SolverPreset::accurate));
     INFO("mean interior compression: fast " << fast << ", balanced " << balanced << ", accurate " << accurate);
-    CHECK(fast >= balanced);
+    CHECK(fast > balanced);
     CHECK(balanced > accurate);
     CHECK(accurate < 0.01);
 }

@@ -16,7 +16,7 @@ TEST_CASE("an interior particle of a rest lattice has the lattice kernel density
     def.particleSpacing = 0.02f;
     def.gravity = Vec2{0.0f, 0.0f};
     auto w = testing::makeWorld(def);
-    REQUIRE(w->fillBox(Aabb{{0.0f, 0.0f}, {0.4f, 0.4f}}, FillDef{}).value == 400);
+    REQUIRE(w->fillBox(Aabb{{0.0f, 0.0f}, {0.4f, 0.4f}}, FillDef{}).value == testing::boxFillCount(0.4, 0.4, 0.02));
     std::vector<float> rho;
     w->computeDensities(rho);
     const LatticeSums sums = computeLatticeSums(kDefaultRadiusFactor);
@@ -28,8 +28,12 @@ TEST_CASE("an interior particle of a rest lattice has the lattice kernel density
         if (std::hypot(p.x - 0.2f, p.y - 0.2f) < std::hypot(c.x - 0.2f, c.y - 0.2f)) centre = i;
     }
     CHECK(rho[static_cast<std::size_t>(centre)] == Approx(sums.density).epsilon(1e-4));
-    // 20 lattice neighbours within 2.5 spacings; the known sum for h = 2.5 s.
-    CHECK(sums.density == Approx(2.443681).epsilon(1e-5));
+    // The triangular lattice of one site per s^2 has nearest-neighbour distance a = s sqrt(2 / sqrt(3));
+    // within h = 2.5 s lie three shells of 6 neighbours, at a, sqrt(3) a and 2 a.
+    const double a = std::sqrt(2.0 / std::sqrt(3.0)) / 2.5;  // in units of h
+    double shells = 0.0;
+    for (double r : {a, std::sqrt(3.0) * a, 2.0 * a}) shells += 6.0 * (1.0 - r) * (1.0 - r);
+    CHECK(sums.density == Approx(shells).epsilon(1e-5));
 }
 
 TEST_CASE("Clavet's rho0 is the rest density plus the near-pressure offset", "[fluid][density]") {

@@ -20,11 +20,11 @@ struct Pool {
 Pool makePool() {
     Pool p;
     WorldDef def;
-    def.particleSpacing = 0.0125f;  // 80 x 40 particles, 16 interaction radii deep
+    def.particleSpacing = 0.0125f;  // 74 x 42 particles, 16 interaction radii deep
     def.container.enabled = true;
     def.container.box = Aabb{{0.0f, 0.0f}, {p.width, 2.0f * p.depth}};
     p.world = testing::makeWorld(def);
-    REQUIRE(p.world->fillBox(Aabb{{0.0f, 0.0f}, {p.width, p.depth}}, FillDef{}).value == 3200);
+    REQUIRE(p.world->fillBox(Aabb{{0.0f, 0.0f}, {p.width, p.depth}}, FillDef{}).value == testing::boxFillCount(1.0, 0.5, 0.0125));
     return p;
 }
 

@@ -180,12 +180,15 @@ TEST_CASE("objects are handles: info, and destroy takes their particles and spri
     const ObjectId third = w->createObjectPolygon(triangle, 3, a).value;
     REQUIRE(w->fillBox(Aabb{{2, 0}, {2.2f, 0.2f}}, FillDef{}));  // plain fluid, no object
     const ObjectInfo info = w->objectInfo(second).value;
-    CHECK(info.particleCount == 100);
-    CHECK(info.centerOfMass.x == Approx(0.6f).margin(1e-4));
+    const int blockParticles = testing::boxFillCount(0.2, 0.2, 0.02);
+    CHECK(info.particleCount == blockParticles);
+    // The block's centre lies within half a lattice site (0.011 m) of the box's.
+    CHECK(info.centerOfMass.x == Approx(0.6f).margin(0.011));
+    CHECK(info.centerOfMass.y == Approx(0.1f).margin(0.011));
     CHECK(info.springCount > 0);
     const int particles = w->particleCount(), springs = w->springCount();
     REQUIRE(w->destroyObject(second));
-    CHECK(w->particleCount() == particles - 100);
+    CHECK(w->particleCount() == particles - blockParticles);
     CHECK(w->springCount() == springs - info.springCount);
     CHECK_FALSE(w->objectInfo(second));
     CHECK_FALSE(w->destroyObject(second));

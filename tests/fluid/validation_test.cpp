@@ -66,7 +66,8 @@ TEST_CASE("bad material defs are rejected and add no material", "[fluid][validat
 
 TEST_CASE("bad particles, fills, nozzles and steps are rejected and change nothing", "[fluid][validation]") {
     auto w = testing::makeWorld(WorldDef{});
-    REQUIRE(w->fillBox(Aabb{{0, 0}, {0.2f, 0.2f}}, FillDef{}).value == 100);
+    const int filled = testing::boxFillCount(0.2, 0.2, 0.02);
+    REQUIRE(w->fillBox(Aabb{{0, 0}, {0.2f, 0.2f}}, FillDef{}).value == filled);
     const Vec2 before = w->positions()[37];
 
     ParticleDef p;
@@ -104,7 +105,7 @@ TEST_CASE("bad particles, fills, nozzles and steps are rejected and change nothi
     requireRejected(w->setVelocity(1000, Vec2{}), "out of range");
     requireRejected(w->setVelocity(0, Vec2{kNaN, 0}), "finite");
 
-    CHECK(w->particleCount() == 100);
+    CHECK(w->particleCount() == filled);
     CHECK(w->time() == 0.0);
     CHECK(w->positions()[37].x == before.x);
     CHECK(w->positions()[37].y == before.y);

@@ -26,9 +26,9 @@ struct MaterialDef {
     /// Near-pressure only repels; it gives surface tension and stops clustering (Clavet §4).
     float nearStiffnessRatio = 0.2f;
 
-    /// Density the fluid rests at, as Clavet's dimensionless kernel sum (not kg/m^2). 0 = that of a
-    /// square lattice at the world's spacing. The pressure's zero point, Clavet's rho0, is set above it
-    /// by the near-pressure offset so that the fluid really rests there (World::pressureRestDensity).
+    /// Density the fluid rests at, as Clavet's dimensionless kernel sum (not kg/m^2). 0 = that of the
+    /// triangular rest lattice at the world's spacing (one particle per spacing^2). The pressure's zero
+    /// point, Clavet's rho0, is set above it by the near-pressure offset so that the fluid really rests there (World::pressureRestDensity).
     float restDensity = 0.0f;
 
     /// Cohesion: how much of Clavet's negative pressure (surface tension) the fluid keeps, in [0, 1].

@@ -28,7 +28,7 @@ struct ObjectDef {
     /// Stiffness as the object's Young's modulus over its density, E / rho [m^2/s^2] (the square of its
     /// elastic wave speed), so that an object behaves the same at any particle spacing: a block of
     /// height H resting on the floor sags by a strain of about g H / (2 stiffness). Each spring gets
-    /// k_spring = stiffness / (C s^2) [1/s^2] (C from the rest lattice, 12.8 at h = 2.5 s) and moves its
+    /// k_spring = stiffness / (C s^2) [1/s^2] (C from the rest lattice, 10.4 at h = 2.5 s) and moves its
     /// ends by dt^2 k_spring (L - r) per substep, half to each.
     float stiffness = 60.0f;
     /// Plastic objects: strain |r - L| / L beyond which the rest length yields (Clavet's gamma) [-], in [0, 1).

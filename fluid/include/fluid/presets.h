@@ -8,8 +8,8 @@
 //   fast      the cheapest sweep point that stayed stable in every scene with no particle escaping or
 //             inside a body: pool_at_rest (20k particles) compresses 4.7%, 16 substeps per frame.
 //   balanced  the cheapest point with pool_at_rest's mean density error at most 2%: 1.5%, about 30
-//             substeps per frame at 20k particles.
-//   accurate  the cheapest point at most 0.5%: 0.38%, two relaxation sweeps, about 41 substeps.
+//             substeps per frame at 20k particles (the default SolverDef compresses it 0.77%).
+//   accurate  the cheapest point at most 0.5%: 0.39% with up to 96 substeps (58 per frame at 20k).
 #pragma once
 
 #include "fluid/world_def.h"

@@ -43,7 +43,8 @@ struct ParticleDef {
     std::uint64_t userData = 0;
 };
 
-/// A lattice fill of a shape: particles at the world's spacing on a square lattice.
+/// A lattice fill of a shape: particles on a triangular lattice with one site per spacing^2 of area
+/// (rows 0.93 spacings apart, sites 1.07 spacings apart along a row, alternate rows shifted half a site).
 struct FillDef {
     MaterialId material = 0;
     Vec2 velocity;             ///< initial velocity of every particle [m/s]

@@ -6,8 +6,8 @@
 
 namespace fluid {
 
-/// Factor between particle spacing and the default interaction radius h: 2.5 gives about 20
-/// neighbours per particle on a square lattice.
+/// Factor between particle spacing and the default interaction radius h: 2.5 gives 18 neighbours per
+/// particle on the rest lattice.
 inline constexpr float kDefaultRadiusFactor = 2.5f;
 
 /// A static axis-aligned box of walls that holds the fluid in scenes without Box2D.
