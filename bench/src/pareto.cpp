@@ -100,6 +100,12 @@ std::vector<ParetoPoint> defaultParetoSweep() {
         std::snprintf(label, sizeof label, "e=0.02 R=1 cap %d", cap);
         add(label, 0.02f, 1, cap);
     }
+    for (double scale : {0.5, 2.0}) {
+        char label[64];
+        std::snprintf(label, sizeof label, "e=0.01 R=1 N x%g", scale);
+        add(label, 0.01f, 1, 48);
+        points.back().particleScale = scale;
+    }
     return points;
 }
 
@@ -123,7 +129,8 @@ std::vector<ParetoPoint> runPareto(std::vector<ParetoPoint> points, const Pareto
     int index = 0;
     for (ParetoPoint& p : points) {
         std::fprintf(stderr, "  [%d/%zu] %s ...", ++index, points.size(), p.label.c_str());
-        Run pool = runScene("pool_at_rest", p.solver, o.poolParticles, o.poolSeconds);
+        auto scaled = [&p](int n) { return static_cast<int>(n * p.particleScale + 0.5); };
+        Run pool = runScene("pool_at_rest", p.solver, scaled(o.poolParticles), o.poolSeconds);
         note(p, pool);
         if (pool.scene) {
             p.poolMeanError = pool.scene->measures().densityError().mean;
@@ -132,7 +139,7 @@ std::vector<ParetoPoint> runPareto(std::vector<ParetoPoint> points, const Pareto
         p.poolCost = pool.msPerSecond;
         p.poolSubsteps = pool.substepsPerFrame;
 
-        Run dam = runScene("dam_break", p.solver, o.damParticles, 0.0);
+        Run dam = runScene("dam_break", p.solver, scaled(o.damParticles), 0.0);
         note(p, dam);
         p.damCost = dam.msPerSecond;
         if (dam.scene) {
@@ -146,18 +153,18 @@ std::vector<ParetoPoint> runPareto(std::vector<ParetoPoint> points, const Pareto
                                            .maxRelativeDeviation;
         }
 
-        Run crates = runScene("floating_crates", p.solver, o.cratesParticles, 0.0);
+        Run crates = runScene("floating_crates", p.solver, scaled(o.cratesParticles), 0.0);
         note(p, crates);
         p.cratesCost = crates.msPerSecond;
         if (crates.scene)
             p.archimedesError = static_cast<const scenes::FloatingCrates&>(*crates.scene).maxArchimedesError();
 
-        Run jelly = runScene("jelly_drop", p.solver, o.jellyParticles, 0.0);
+        Run jelly = runScene("jelly_drop", p.solver, scaled(o.jellyParticles), 0.0);
         note(p, jelly);
         p.jellyCost = jelly.msPerSecond;
         if (jelly.scene) p.jellyError = static_cast<const scenes::JellyDrop&>(*jelly.scene).maxRecoveryError();
 
-        Run zero = runScene("zero_gravity", p.solver, o.zeroGravityParticles, 0.0);
+        Run zero = runScene("zero_gravity", p.solver, scaled(o.zeroGravityParticles), 0.0);
         note(p, zero);
         p.zeroGravityCost = zero.msPerSecond;
         if (zero.scene) p.momentumDrift = static_cast<const scenes::ZeroGravity&>(*zero.scene).maxMomentumDrift();

@@ -19,6 +19,10 @@ namespace bench {
 struct ParetoPoint {
     std::string label;
     fluid::SolverDef solver;
+    /// Factor on every scene's particle count (the spacing knob: 2 = a spacing 1/sqrt(2) as wide).
+    /// Presets are chosen among the points at factor 1 only: a preset is solver settings, the spacing
+    /// is the game's choice.
+    double particleScale = 1.0;
     // Errors [-].
     double poolMeanError = 0.0, poolMaxError = 0.0;
     double frontVsExperiment = 0.0, frontVsReference = 0.0;
@@ -42,7 +46,8 @@ struct ParetoOptions {
     int zeroGravityParticles = 3000;
 };
 
-/// The sweep: error targets, relaxation sweeps and substep caps.
+/// The sweep: error targets, relaxation sweeps and substep caps at the default particle counts, and
+/// the default solver at half and twice the particle counts.
 std::vector<ParetoPoint> defaultParetoSweep();
 
 /// Runs the reference dam break, then every point; progress on stderr.

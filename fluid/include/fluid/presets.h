@@ -5,6 +5,7 @@
 //   def.solver = fluid::solverPreset(fluid::SolverPreset::balanced);
 //
 // Measured on a 2-core AMD EPYC, one thread, 1/60 s frames (bench/results/pareto.csv):
+// "Cheapest" counts relaxation sweeps per frame (substeps x sweeps) in pool_at_rest at 20k particles.
 //   fast      the cheapest sweep point that stayed stable in every scene with no particle escaping or
 //             inside a body: pool_at_rest (20k particles) compresses 4.7%, 16 substeps per frame.
 //   balanced  the cheapest point with pool_at_rest's mean density error at most 2%: 1.5%, about 30
