@@ -49,8 +49,12 @@ TEST_CASE("zero gravity: total momentum is conserved while no particle touches a
     }
     const Vec2d p1 = testing::momentum(*w);
     INFO("momentum before (" << p0.x << ", " << p0.y << ") after (" << p1.x << ", " << p1.y << "), scale " << scale);
-    CHECK(std::fabs(p1.x - p0.x) < 1e-4 * scale);
-    CHECK(std::fabs(p1.y - p0.y) < 1e-4 * scale);
+    // Tolerance: positions are floats, so every substep rounds each particle by up to an ulp (6e-8 m
+    // here), which its velocity (x - xPrev) / dt carries on; over these ~600 substeps that random walk
+    // reaches about 1e-4 of sum |m v| (measured: 2.3e-5 in Release, 6.7e-5 in Debug, 1.6e-4 under ASan+UBSan,
+    // whose code rounds differently). An unpaired impulse would show as 1e-2 or more.
+    CHECK(std::fabs(p1.x - p0.x) < 5e-4 * scale);
+    CHECK(std::fabs(p1.y - p0.y) < 5e-4 * scale);
     // The fluid did interact: kinetic energy fell (viscosity and the scheme's damping).
     CHECK(testing::kineticEnergy(*w) < energy0);
 }
