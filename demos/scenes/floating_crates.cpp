@@ -82,14 +82,9 @@ fluid::Status FloatingCrates::build() {
     if (!status) return status;
 
     // Density 1000 kg/m^2: the crates' density ratios refer to it.
-    const fluid::MaterialDef waterDef = waterIgnoringTank();
-    fluid::Result<fluid::MaterialId> water = world().createMaterial(waterDef);
+    fluid::Result<fluid::MaterialId> water = fillWater({{0.0f, 0.0f}, {width, kDepth}});
     if (!water) return water.status;
-    fluid::FillDef fill;
-    fill.material = water.value;
-    fluid::Result<int> filled = world().fillBox({{0.0f, 0.0f}, {width, kDepth}}, fill);
-    if (!filled) return filled.status;
-
+    const fluid::MaterialDef& waterDef = world().material(water.value);
 
     // Crates spaced evenly across the tank, at rest, bottoms kDropHeight above the water.
     for (int k = 0; k < count; ++k) {

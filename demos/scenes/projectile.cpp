@@ -5,8 +5,6 @@
 
 #include <box2d/box2d.h>
 
-#include "scenes/body_queries.h"
-
 namespace scenes {
 
 int Projectile::defaultSteps() const { return framesFor(2.0, options().dt); }
@@ -16,13 +14,9 @@ fluid::Status Projectile::build() {
     const fluid::Aabb tank{{0.0f, 0.0f}, {kTankWidth, kTankHeight}};
     fluid::Status status = createTankWorld(spacing, tank, kWallThickness);
     if (!status) return status;
-    const fluid::MaterialDef waterDef = waterIgnoringTank();
-    fluid::Result<fluid::MaterialId> water = world().createMaterial(waterDef);
+    fluid::Result<fluid::MaterialId> water = fillWater({{0.0f, 0.0f}, {kTankWidth, kDepth}});
     if (!water) return water.status;
-    fluid::FillDef fill;
-    fill.material = water.value;
-    fluid::Result<int> filled = world().fillBox({{0.0f, 0.0f}, {kTankWidth, kDepth}}, fill);
-    if (!filled) return filled.status;
+    const fluid::MaterialDef& waterDef = world().material(water.value);
 
     // A bullet, so that Box2D's continuous collision keeps it out of the tank's walls too.
     b2BodyDef bodyDef;

@@ -116,6 +116,16 @@ fluid::Status Scene::createTankWorld(float spacing, const fluid::Aabb& tank, flo
     return status;
 }
 
+fluid::Result<fluid::MaterialId> Scene::fillWater(const fluid::Aabb& box) {
+    fluid::Result<fluid::MaterialId> water = world().createMaterial(waterIgnoringTank());
+    if (!water) return water;
+    fluid::FillDef fill;
+    fill.material = water.value;
+    const fluid::Result<int> filled = world().fillBox(box, fill);
+    if (!filled) return {water.value, filled.status};
+    return water;
+}
+
 fluid::Status Scene::createCoupledWorld(const fluid::WorldDef& def) {
     auto box2d = std::make_unique<b2World>(b2Vec2(0.0f, kGravity));
     fluid::Result<std::unique_ptr<coupling::CoupledWorld>> result = coupling::CoupledWorld::create(box2d.get(), def);

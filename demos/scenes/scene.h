@@ -127,6 +127,9 @@ protected:
     /// static Box2D floor and walls of the given thickness [m] in kTankCategory hold the bodies; the
     /// scene's fluid materials leave that category out of their mask (waterIgnoringTank()).
     fluid::Status createTankWorld(float spacing, const fluid::Aabb& tank, float wallThickness);
+    /// Creates the tank scenes' water (waterIgnoringTank(), 1000 kg/m^2) and fills the box with it;
+    /// returns the material, or the library's error.
+    fluid::Result<fluid::MaterialId> fillWater(const fluid::Aabb& box);
     /// The scene's b2World; only after createCoupledWorld succeeded.
     b2World& box2d() { return *box2d_; }
     const b2World& box2d() const { return *box2d_; }

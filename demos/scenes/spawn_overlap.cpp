@@ -25,15 +25,11 @@ fluid::Status SpawnOverlap::build() {
     box.SetAsBox(0.5f * kBoxWidth, 0.5f * kBoxHeight);
     box_->CreateFixture(&box, kBoxDensityRatio * waterDef.density);
 
-    fluid::Result<fluid::MaterialId> water = world().createMaterial(waterDef);
-    if (!water) return water.status;
-    fluid::FillDef fill;
-    fill.material = water.value;
     const float left = 0.5f * (kTankWidth - kBlockSide);
-    fluid::Result<int> filled =
-        world().fillBox({{left, kBlockBottom}, {left + kBlockSide, kBlockBottom + kBlockSide}}, fill);
-    if (!filled) return filled.status;
-    spawned_ = filled.value;
+    fluid::Result<fluid::MaterialId> water =
+        fillWater({{left, kBlockBottom}, {left + kBlockSide, kBlockBottom + kBlockSide}});
+    if (!water) return water.status;
+    spawned_ = world().particleCount();  // the block is the world's only fill
 
     setBounds({tank, false});
     return fluid::Status::ok();
