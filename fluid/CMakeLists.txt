@@ -23,6 +23,7 @@ add_library(fluid
   src/passes/relax_double_density.cpp
   src/passes/collide_container.cpp
   src/passes/update_velocities.cpp
+  src/thread_pool.cpp
 )
 add_library(fluid::fluid ALIAS fluid)
 add_library(b2fluid::fluid ALIAS fluid)
@@ -34,3 +35,6 @@ target_include_directories(fluid
 set_source_files_properties(
   src/passes/apply_viscosity.cpp src/passes/relax_double_density.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fassociative-math;-fno-signed-zeros")
+# The built-in ThreadPool (src/thread_pool.cpp) uses std::thread.
+find_package(Threads REQUIRED)
+target_link_libraries(fluid PUBLIC Threads::Threads)

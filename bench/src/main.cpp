@@ -41,6 +41,7 @@ const char* kUsage =
     "  --time-scale X        stress: factor on each cell's simulated time (default 1)\n"
     "  --particle-scale X    stress: factor on each cell's particle count (default 1)\n"
     "  --sizes LIST          scaling: comma-separated particle counts (default 5000,10000,20000,50000,100000)\n"
+    "  --threads LIST        scaling: comma-separated thread counts (default 1,2)\n"
     "  --steps N             soak: steps to run (default 100000)\n"
     "  --help                this text\n"
     "\n"
@@ -120,6 +121,15 @@ int main(int argc, char** argv) {
             if (!value(v) || !parseList(v, sizes)) return usageError("--sizes needs particle counts like 5000,20000");
             scaling.sizes.clear();
             for (float n : sizes) scaling.sizes.push_back(static_cast<int>(n));
+        } else if (flag == "--threads") {
+            std::vector<float> threads;
+            if (!value(v) || !parseList(v, threads)) return usageError("--threads needs thread counts like 1,2");
+            scaling.threads.clear();
+            for (float t : threads) {
+                if (t < 1.0f || t > 256.0f || t != static_cast<int>(t))
+                    return usageError("--threads takes whole numbers from 1 to 256");
+                scaling.threads.push_back(static_cast<int>(t));
+            }
         } else if (flag == "--steps") {
             if (!value(v) || !parseNumber(v, number) || number < 1 || number > 1e9)
                 return usageError("--steps needs a positive whole number");

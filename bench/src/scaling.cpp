@@ -17,15 +17,18 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-ScalingPoint measure(const std::string& name, int particles, int fixedSubsteps, const ScalingOptions& o) {
+ScalingPoint measure(const std::string& name, int particles, int fixedSubsteps, int threads,
+                     const ScalingOptions& o) {
     ScalingPoint point;
     point.scene = name;
     point.requestedParticles = particles;
     point.fixedSubsteps = fixedSubsteps;
+    point.threads = threads;
     const double heapBefore = heapBytesInUse();
     scenes::SceneOptions options;
     options.particles = particles;
     options.substeps = fixedSubsteps;
+    options.threads = threads;
     options.crates = o.crates;
     auto created = scenes::createScene(name, options);
     if (!created) {
@@ -68,16 +71,18 @@ ScalingPoint measure(const std::string& name, int particles, int fixedSubsteps, 
 std::vector<ScalingPoint> runScaling(const ScalingOptions& o) {
     std::vector<ScalingPoint> points;
     for (const std::string& name : o.scenes) {
-        for (int fixed : {0, o.fixedSubsteps}) {
-            for (int n : o.sizes) {
-                std::fprintf(stderr, "  %s, %d particles, %s ...", name.c_str(), n,
-                             fixed ? (std::to_string(fixed) + " substeps").c_str() : "adaptive substeps");
-                points.push_back(measure(name, n, fixed, o));
-                const ScalingPoint& p = points.back();
-                if (p.error.empty())
-                    std::fprintf(stderr, " %.2f ms/step, %.1f substeps\n", p.msPerStep, p.substepsPerStep);
-                else
-                    std::fprintf(stderr, " failed: %s\n", p.error.c_str());
+        for (int threads : o.threads) {
+            for (int fixed : {0, o.fixedSubsteps}) {
+                for (int n : o.sizes) {
+                    std::fprintf(stderr, "  %s, %d particles, %d thread(s), %s ...", name.c_str(), n, threads,
+                                 fixed ? (std::to_string(fixed) + " substeps").c_str() : "adaptive substeps");
+                    points.push_back(measure(name, n, fixed, threads, o));
+                    const ScalingPoint& p = points.back();
+                    if (p.error.empty())
+                        std::fprintf(stderr, " %.2f ms/step, %.1f substeps\n", p.msPerStep, p.substepsPerStep);
+                    else
+                        std::fprintf(stderr, " failed: %s\n", p.error.c_str());
+                }
             }
         }
     }

@@ -13,9 +13,9 @@ namespace bench {
 /// <out>/scaling.png.
 void reportScaling(const std::vector<ScalingPoint>& points, const std::string& out, const MachineInfo& machine);
 
-/// Cost per substep at the largest size over that at the size closest to a tenth of it, per scene
-/// and mode; NaN when either is missing.
+/// Cost per substep at `large` requested particles over that at `small`, for one scene, substep mode
+/// and thread count; NaN when either is missing.
 double substepCostRatio(const std::vector<ScalingPoint>& points, const std::string& scene, int fixedSubsteps,
-                        int large, int small);
+                        int large, int small, int threads);
 
 }  // namespace bench

@@ -54,7 +54,7 @@ std::string helpText() {
         "  --substeps K      substeps per frame, K >= 0; 0 = the solver's adaptive choice (default 0)\n"
         "  --particles N     about N particles, N > 0; the scene scales its spacing (default: the scene's;\n"
         "                    water_wheel, fed by a nozzle, takes N as a cap hint: spacing 0.02 sqrt(6000/N) m)\n"
-        "  --threads T       worker threads, T >= 1 (accepted; the library has no threads yet)\n"
+        "  --threads T       threads of the fluid step, 1 <= T <= 256 (default 1); results do not depend on T\n"
         "  --crates N        crates in floating_crates, N >= 0 (default 6; other scenes ignore it)\n"
         "  --stiffness-scale X  factor X > 0 on the solver's automatic stiffness (default 1)\n"
         "  --frames DIR      write PNG images DIR/<scene>_00000.png, ... (DIR is created if missing);\n"
@@ -134,7 +134,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
         } else if (flag == "--particles") {
             if (!parseInt(value, 1, o.particles)) return fail("--particles must be an integer > 0 (got " + value + ")");
         } else if (flag == "--threads") {
-            if (!parseInt(value, 1, o.threads)) return fail("--threads must be an integer >= 1 (got " + value + ")");
+            if (!parseInt(value, 1, o.threads) || o.threads > 256)
+                return fail("--threads must be an integer from 1 to 256 (got " + value + ")");
         } else if (flag == "--crates") {
             if (!parseInt(value, 0, o.crates)) return fail("--crates must be an integer >= 0 (got " + value + ")");
         } else if (flag == "--stiffness-scale") {

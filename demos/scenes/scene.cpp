@@ -23,8 +23,8 @@ fluid::Status checkOptions(const SceneOptions& o) {
         return fluid::Status::error("SceneOptions.dt must be a positive number of seconds (got " + std::to_string(o.dt) + ")");
     if (o.substeps < 0)
         return fluid::Status::error("SceneOptions.substeps must be >= 0 (got " + std::to_string(o.substeps) + ")");
-    if (o.threads < 0)
-        return fluid::Status::error("SceneOptions.threads must be >= 0 (got " + std::to_string(o.threads) + ")");
+    if (o.threads < 1 || o.threads > 256)
+        return fluid::Status::error("SceneOptions.threads must be between 1 and 256 (got " + std::to_string(o.threads) + ")");
     fluid::SolverPreset preset;
     if (!o.preset.empty() && !fluid::presetFromName(o.preset.c_str(), preset))
         return fluid::Status::error("SceneOptions.preset must be fast, balanced or accurate (got " + o.preset + ")");
@@ -96,6 +96,7 @@ fluid::WorldDef Scene::worldDef(float spacing) const {
     if (options_.substeps > 0) def.solver.substeps = options_.substeps;
     def.solver.stiffnessScale *= options_.stiffnessScale;
     def.origin = fluid::Vec2d{options_.originX, options_.originY};
+    def.threads = options_.threads;
     return def;
 }
 

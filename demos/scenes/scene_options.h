@@ -17,7 +17,7 @@ struct SceneOptions {
     fluid::SolverDef solver;
     /// Substeps per frame: 0 = keep solver.substeps (adaptive unless it says otherwise), else a fixed count.
     int substeps = 0;
-    /// Worker threads. Accepted and stored; the library has no threads yet.
+    /// Threads of the fluid world's step (WorldDef::threads), >= 1; results do not depend on it.
     int threads = 1;
     /// Number of rigid crates for scenes with crates (floating_crates), >= 0; -1 = the scene's default.
     int crates = -1;

@@ -21,6 +21,15 @@ std::int32_t cellCoordinate(float value, float lowest, float inverseCell) {
     return static_cast<std::int32_t>(std::min(std::max(c, 0.0f), kMaxCell));
 }
 
+// Appends begin, begin + 1, ..., end - 1 (one resize instead of a push_back per index).
+void appendRange(std::uint32_t begin, std::uint32_t end, std::vector<int>& out) {
+    if (end <= begin) return;
+    const std::size_t at = out.size();
+    out.resize(at + (end - begin));
+    int* o = out.data() + at;
+    for (std::uint32_t j = begin; j < end; ++j) *o++ = static_cast<int>(j);
+}
+
 }  // namespace
 
 void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
@@ -32,10 +41,13 @@ void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
     sortedCellX_.resize(count);
     sortedCellY_.resize(count);
     runs_.clear();
-    tableSize_ = nextPowerOfTwo(std::max<std::uint64_t>(1024, 4 * count));
-    bucketStart_.assign(tableSize_ + 1, 0);
     if (n == 0) {
+        tableSize_ = 1;
+        bucketStart_.assign(2, 0);
         exact_ = true;
+        maxCellX_ = maxCellY_ = 0;
+        rows_ = 1;
+        indexRows();
         return;
     }
 
@@ -57,9 +69,17 @@ void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
     inverseCell_ = inverseCell;
     maxCellX_ = maxX;
     maxCellY_ = maxY;
-    width_ = static_cast<std::int64_t>(std::min<std::uint64_t>(nextPowerOfTwo(std::uint64_t(maxX) + 1), tableSize_));
+    // The table holds at most 4N keys. A fluid whose occupied cells fit gets a table just large enough
+    // for them (exact; the prefix sum below costs only what the fluid's extent needs); a scattered
+    // one wraps into 4N keys.
+    const std::uint64_t budget = nextPowerOfTwo(std::max<std::uint64_t>(1024, 4 * count));
+    width_ = static_cast<std::int64_t>(std::min<std::uint64_t>(nextPowerOfTwo(std::uint64_t(maxX) + 1), budget));
     rows_ = std::int64_t(maxY) + 1;
-    exact_ = width_ > maxX && static_cast<std::uint64_t>(width_) * static_cast<std::uint64_t>(rows_) <= tableSize_;
+    const std::uint64_t cells = static_cast<std::uint64_t>(width_) * static_cast<std::uint64_t>(rows_);
+    exact_ = width_ > maxX && cells <= budget;
+    tableSize_ = exact_ ? nextPowerOfTwo(cells) : budget;
+    bucketStart_.reserve(budget + 1);  // capacity for the largest table: no growth as the fluid spreads
+    bucketStart_.assign(tableSize_ + 1, 0);
 
     // Counting sort by key; stable, so the result depends only on the input order.
     for (std::size_t i = 0; i < count; ++i) {
@@ -89,6 +109,17 @@ void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
             begin = i;
         }
     }
+    indexRows();
+}
+
+void NeighborGrid::indexRows() {
+    // Exact table: runs are in key order, i.e. row-major, so each row is a contiguous range. A wrapped
+    // table has no such order; it is one "row" and the pipeline runs it on one thread.
+    const std::size_t rows = exact_ ? static_cast<std::size_t>(rows_) : 1;
+    rowStart_.reserve(bucketStart_.capacity());  // rows <= table size <= that: no growth later
+    rowStart_.assign(rows + 1, 0);
+    for (const CellRun& r : runs_) ++rowStart_[(exact_ ? static_cast<std::size_t>(r.cellY) : 0) + 1];
+    for (std::size_t y = 0; y < rows; ++y) rowStart_[y + 1] += rowStart_[y];
 }
 
 void NeighborGrid::gatherCandidates(std::int32_t cellX, std::int32_t cellY, std::vector<int>& out) const {
@@ -100,7 +131,7 @@ void NeighborGrid::gatherCandidates(std::int32_t cellX, std::int32_t cellY, std:
             if (y < 0 || y >= rows_) continue;
             const std::uint32_t a = bucketStart_[static_cast<std::size_t>(keyOf(x0, y))];
             const std::uint32_t b = bucketStart_[static_cast<std::size_t>(keyOf(x1, y)) + 1];
-            for (std::uint32_t j = a; j < b; ++j) out.push_back(static_cast<int>(j));
+            appendRange(a, b, out);
         }
         return;
     }
@@ -142,7 +173,7 @@ void NeighborGrid::gatherInBox(const Aabb& box, float margin, std::vector<int>& 
         for (std::int64_t y = iy0; y <= iy1; ++y) {
             const std::uint32_t a = bucketStart_[static_cast<std::size_t>(keyOf(ix0, y))];
             const std::uint32_t b = bucketStart_[static_cast<std::size_t>(keyOf(ix1, y)) + 1];
-            for (std::uint32_t j = a; j < b; ++j) out.push_back(static_cast<int>(j));
+            appendRange(a, b, out);
         }
         return;
     }

@@ -33,6 +33,11 @@ public:
     const std::vector<int>& order() const { return order_; }
     /// Cells of the last build, in key order, each a run of sorted particle indices.
     const std::vector<CellRun>& runs() const { return runs_; }
+    /// Rows of cells, for running the passes that read and write a cell's 3x3 block on several threads
+    /// (RowPipeline): when exact(), runs() lists the cells row by row, bottom-up, each row left to
+    /// right, and row y holds runs()[rowBegin(y) .. rowBegin(y + 1)), 0 <= y < rowCount().
+    int rowCount() const { return static_cast<int>(rowStart_.size()) - 1; }
+    int rowBegin(int row) const { return rowStart_[static_cast<std::size_t>(row)]; }
     /// Appends to out every sorted particle index in the 3x3 cells around (cellX, cellY), in
     /// increasing index order.
     void gatherCandidates(std::int32_t cellX, std::int32_t cellY, std::vector<int>& out) const;
@@ -42,12 +47,14 @@ public:
     void gatherInBox(const Aabb& box, float margin, std::vector<int>& out) const;
 
 private:
+    void indexRows();
     std::uint64_t keyOf(std::int64_t ix, std::int64_t iy) const {
         return static_cast<std::uint64_t>(iy * width_ + ix) & (tableSize_ - 1);
     }
 
     std::vector<int> order_;
     std::vector<CellRun> runs_;
+    std::vector<int> rowStart_;  // rows + 1 entries when exact, else {0, runs}
     std::vector<std::uint32_t> bucketStart_;  // tableSize_ + 1 entries, into sorted order
     std::vector<std::int32_t> sortedCellX_, sortedCellY_;
     std::vector<std::int32_t> cellX_, cellY_;  // unsorted, scratch of build()

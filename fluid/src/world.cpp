@@ -160,6 +160,15 @@ Result<std::unique_ptr<World>> World::create(const WorldDef& def) {
     impl->compressionC = compressionConstant(impl->lattice);
     impl->springScale = 1.0f / (impl->lattice.springModulus * impl->spacing * impl->spacing);
     impl->boundaryKernel.build(impl->spacing, impl->radius);
+    if (def.taskSystem) {
+        impl->tasks = def.taskSystem;
+    } else if (def.threads > 1) {
+        impl->ownPool = std::make_unique<ThreadPool>(def.threads);
+        impl->tasks = impl->ownPool.get();
+    }
+    const std::size_t workers = static_cast<std::size_t>(impl->tasks->workerCount());
+    impl->relaxationScratch.resize(workers);
+    impl->viscosityScratch.resize(workers);
     r.value.reset(new World(std::move(impl)));
     return r;
 }
@@ -335,7 +344,8 @@ Status World::step(float dt, SolidHooks* hooks) {
         PassContext ctx{w.particles, w.grid,    w.materials,     w.def,
                         plan.dt,     w.radius,  w.spacing,       &w.boundaries,
                         &w.boundaryKernel, w.springScale, plan.maxSpringStiffness,
-                        w.lattice.nearPressureMoment / w.lattice.pressureMoment};
+                        w.lattice.nearPressureMoment / w.lattice.pressureMoment, w.tasks,
+                        &w.rowPipeline};
         for (const PassEntry& e : kPipeline) {
             if ((e.requires & features) != e.requires) continue;
             const int before = w.particles.size();

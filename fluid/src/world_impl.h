@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "fluid/task_system.h"
+#include "fluid/thread_pool.h"
 #include "fluid/world.h"
 #include "boundary_kernel.h"
 #include "boundary_samples.h"
@@ -16,6 +18,7 @@
 #include "passes/apply_viscosity.h"
 #include "spring_store.h"
 #include "passes/relax_double_density.h"
+#include "passes/row_pipeline.h"
 #include "substep_planner.h"
 
 namespace fluid {
@@ -48,10 +51,16 @@ struct World::Impl {
     SolidHooks* hooks = nullptr;  // set for the duration of a step(dt, hooks) call
     World* self = nullptr;        // the World this is the state of
 
-    // Scratch, one per pass that needs it.
-    ViscosityScratch viscosityScratch;
+    // Where the passes' parallel loops run: the game's TaskSystem, the world's own pool, or serial.
+    SerialTaskSystem serialTasks;
+    std::unique_ptr<ThreadPool> ownPool;
+    TaskSystem* tasks = &serialTasks;
+    RowPipeline rowPipeline;
+
+    // Scratch, one per pass that needs it (one per worker for the passes that run in parallel).
+    std::vector<ViscosityScratch> viscosityScratch;
     SpringScratch springScratch;
-    RelaxationScratch relaxationScratch;
+    std::vector<RelaxationScratch> relaxationScratch;
     std::vector<std::uint8_t> nonFinite;  // velocity pass: particles to drop
     std::vector<std::uint8_t> buried;     // solids pass: particles a collider asked to destroy
     int buriedCount = 0;

@@ -1,6 +1,8 @@
 // Validation of defs; every message names the offending field and its value.
 #include "world_validation.h"
 
+#include "fluid/task_system.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -81,7 +83,11 @@ Status validateWorldDef(const WorldDef& d) {
         .positive("WorldDef.solver.targetDensityError", d.solver.targetDensityError)
         .positive("WorldDef.solver.stiffnessScale", d.solver.stiffnessScale)
         .positive("WorldDef.solver.stabilityLimit", d.solver.stabilityLimit)
-        .positive("WorldDef.solver.maxMoveFraction", d.solver.maxMoveFraction);
+        .positive("WorldDef.solver.maxMoveFraction", d.solver.maxMoveFraction)
+        .rule(d.threads >= 1 && d.threads <= 256,
+              "WorldDef.threads must be between 1 and 256 (got " + std::to_string(d.threads) + ")")
+        .rule(d.taskSystem == nullptr || d.taskSystem->workerCount() >= 1,
+              "WorldDef.taskSystem must report workerCount() >= 1");
     if (d.container.enabled) {
         const Aabb& b = d.container.box;
         c.finite("WorldDef.container.box.lower.x", b.lower.x)

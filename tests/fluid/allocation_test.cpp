@@ -18,12 +18,15 @@ void* operator new(std::size_t size) {
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
-int main() {
+// Steps a world that runs every pass (viscosity, springs, container) on the given threads; returns
+// the allocations of 60 steps after a 30-step warm-up.
+long long allocationsAfterWarmUp(int threads) {
     using namespace fluid;
     WorldDef def;
     def.particleSpacing = 0.02f;
     def.container.enabled = true;
     def.container.box = Aabb{{0, 0}, {2, 2}};
+    def.threads = threads;
     auto w = std::move(World::create(def).value);
     MaterialDef water;
     water.viscosityBeta = 0.5f;  // run every pass
@@ -34,7 +37,13 @@ int main() {
     const long long before = gAllocations;
     for (int k = 0; k < 60; ++k) w->step(1.0f / 60.0f);
     const long long during = gAllocations - before;
-    std::printf("allocations in 60 steps after warm-up: %lld (particles %d, springs %d, substeps %d)\n", during,
-                w->particleCount(), w->springCount(), w->profile().substeps);
-    return during == 0 ? 0 : 1;
+    std::printf("allocations in 60 steps after warm-up, %d thread(s): %lld (particles %d, springs %d, substeps %d)\n",
+                threads, during, w->particleCount(), w->springCount(), w->profile().substeps);
+    return during;
+}
+
+int main() {
+    long long total = 0;
+    for (int threads : {1, 2}) total += allocationsAfterWarmUp(threads);
+    return total == 0 ? 0 : 1;
 }

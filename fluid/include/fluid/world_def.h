@@ -6,6 +6,8 @@
 
 namespace fluid {
 
+class TaskSystem;
+
 /// Factor between particle spacing and the default interaction radius h: 2.5 gives 18 neighbours per
 /// particle on the rest lattice.
 inline constexpr float kDefaultRadiusFactor = 2.5f;
@@ -50,6 +52,13 @@ struct WorldDef {
     Vec2d origin;
     ContainerDef container;
     SolverDef solver;
+    /// Threads that step() uses, the caller's included: 1 runs every pass on the calling thread, more
+    /// makes the world start its own ThreadPool of that size. Results are bit-identical for every
+    /// count. Ignored when taskSystem is set. [1, 256]
+    int threads = 1;
+    /// The game's own job system (fluid/task_system.h), used instead of a pool of the world's own;
+    /// not owned, must outlive the world. nullptr = use `threads`.
+    TaskSystem* taskSystem = nullptr;
 };
 
 }  // namespace fluid

@@ -6,13 +6,16 @@
 // order (viscosity, then prediction) and it saves a second grid build per substep; (2) the impulses
 // on particle i from its pairs are summed and applied after its pair loop (so the loop vectorises);
 // pairs of different materials use the mean sigma and beta, and split I in inverse proportion to
-// mass, which conserves momentum exactly.
+// mass, which conserves momentum exactly. Cells go in row-major order; on several threads RowPipeline
+// keeps exactly that order's result.
 #include "apply_viscosity.h"
 
 #include <cmath>
 
 #include "material_table.h"
+#include "parallel_loops.h"
 #include "particle_store.h"
+#include "row_pipeline.h"
 
 namespace fluid {
 namespace {
@@ -76,11 +79,14 @@ void viscousCell(PassContext& ctx, ViscosityScratch& s, const CellRun& run) {
 
 }  // namespace
 
-void applyViscosity(PassContext& ctx, ViscosityScratch& scratch) {
-    for (const CellRun& run : ctx.grid.runs()) viscousCell(ctx, scratch, run);
+void applyViscosity(PassContext& ctx, std::vector<ViscosityScratch>& scratch) {
+    ctx.rows->run(*ctx.tasks, ctx.grid, [&](const CellRun& run, int worker) {
+        viscousCell(ctx, scratch[static_cast<std::size_t>(worker)], run);
+    });
     ParticleStore& p = ctx.particles;
-    const std::size_t n = p.position.size();
-    for (std::size_t i = 0; i < n; ++i) p.position[i] = p.previous[i] + ctx.dt * p.velocity[i];
+    forEachParticleRange(*ctx.tasks, p.size(), [&](int begin, int end) {
+        for (int i = begin; i < end; ++i) p.position[i] = p.previous[i] + ctx.dt * p.velocity[i];
+    });
 }
 
 }  // namespace fluid

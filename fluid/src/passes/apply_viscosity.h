@@ -11,6 +11,7 @@ struct ViscosityScratch {
     std::vector<float> vx, vy, sigma, beta, mass;
 };
 
-/// Applies pairwise radial viscosity impulses to velocities, then re-predicts x = xPrev + dt v.
-void applyViscosity(PassContext& ctx, ViscosityScratch& scratch);
+/// Applies pairwise radial viscosity impulses to velocities (cells in row-major order), then
+/// re-predicts x = xPrev + dt v; scratch holds one entry per worker of ctx.tasks.
+void applyViscosity(PassContext& ctx, std::vector<ViscosityScratch>& scratch);
 }

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "material_table.h"
+#include "parallel_loops.h"
 #include "particle_store.h"
 
 namespace fluid {
@@ -29,20 +30,21 @@ void collideContainer(PassContext& ctx) {
     const float r = 0.5f * ctx.spacing;
     const float lowX = c.box.lower.x + r, highX = c.box.upper.x - r;
     const float lowY = c.box.lower.y + r, highY = c.box.upper.y - r;
-    const std::size_t n = p.position.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        Vec2 x = p.position[i];
-        const Vec2 x0 = p.previous[i];
-        const float mu = std::sqrt(c.friction * ctx.materials.friction[p.material[i]]);
-        float depthX = 0.0f, depthY = 0.0f;
-        if (x.x < lowX) depthX = lowX - x.x, x.x = lowX;
-        else if (x.x > highX) depthX = x.x - highX, x.x = highX;
-        if (x.y < lowY) depthY = lowY - x.y, x.y = lowY;
-        else if (x.y > highY) depthY = x.y - highY, x.y = highY;
-        if (depthY > 0.0f) x.x = x0.x + frictionDisplacement(x.x - x0.x, mu * depthY);
-        if (depthX > 0.0f) x.y = x0.y + frictionDisplacement(x.y - x0.y, mu * depthX);
-        p.position[i] = x;
-    }
+    forEachParticleRange(*ctx.tasks, p.size(), [&](int begin, int end) {
+        for (int i = begin; i < end; ++i) {
+            Vec2 x = p.position[i];
+            const Vec2 x0 = p.previous[i];
+            const float mu = std::sqrt(c.friction * ctx.materials.friction[p.material[i]]);
+            float depthX = 0.0f, depthY = 0.0f;
+            if (x.x < lowX) depthX = lowX - x.x, x.x = lowX;
+            else if (x.x > highX) depthX = x.x - highX, x.x = highX;
+            if (x.y < lowY) depthY = lowY - x.y, x.y = lowY;
+            else if (x.y > highY) depthY = x.y - highY, x.y = highY;
+            if (depthY > 0.0f) x.x = x0.x + frictionDisplacement(x.x - x0.x, mu * depthY);
+            if (depthX > 0.0f) x.y = x0.y + frictionDisplacement(x.y - x0.y, mu * depthX);
+            p.position[i] = x;
+        }
+    });
 }
 
 }  // namespace fluid

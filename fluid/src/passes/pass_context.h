@@ -11,6 +11,8 @@ struct BoundarySamples;
 class MaterialTable;
 class NeighborGrid;
 class ParticleStore;
+class RowPipeline;
+class TaskSystem;
 
 struct PassContext {
     ParticleStore& particles;
@@ -25,6 +27,8 @@ struct PassContext {
     float springScale = 0.0f;      ///< k_spring per unit of material springStiffness [1/(m^2)]
     float springCap = 0.0f;        ///< largest k_spring a substep of this length takes stably [1/s^2]
     float nearToPressure = 0.0f;   ///< lattice B / A: weight of PNear in the virial pressure P + (B/A) PNear
+    TaskSystem* tasks = nullptr;   ///< runs the parallel loops (never null during a step)
+    RowPipeline* rows = nullptr;   ///< runs the Gauss-Seidel cell passes on tasks
 };
 
 }  // namespace fluid

@@ -4,7 +4,8 @@
 //   D = dt^2 (P (1-q) + PNear (1-q)^2) r_hat_ij, j moves by +D/2 and i by -D/2.
 // Processed cell by cell: a cell's 3x3 candidates are copied into a packed buffer (CellBuffer), its
 // particles relax in order against the buffer, and the buffer is written back; since nothing else
-// touches those particles meanwhile this is exactly the paper's sequential Gauss-Seidel sweep.
+// touches those particles meanwhile this is exactly the paper's sequential Gauss-Seidel sweep, in
+// row-major cell order, bottom-up; on several threads RowPipeline keeps exactly that order's result.
 // Deviations from the paper: (1) between particles of different mass the displacement is split in
 // inverse proportion to mass (momentum is conserved; equal masses give the paper's halves);
 // (2) coincident particles (r ~ 0, no direction) are pushed apart along a direction fixed by their
@@ -22,6 +23,7 @@
 #include "boundary_samples.h"
 #include "material_table.h"
 #include "particle_store.h"
+#include "row_pipeline.h"
 
 namespace fluid {
 namespace {
@@ -165,12 +167,12 @@ void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
 
 }  // namespace
 
-void relaxDoubleDensity(PassContext& ctx, RelaxationScratch& scratch) {
+void relaxDoubleDensity(PassContext& ctx, std::vector<RelaxationScratch>& scratch) {
     const bool uniform = ctx.materials.uniformMass();
-    for (const CellRun& run : ctx.grid.runs()) {
-        if (uniform) relaxCell<true>(ctx, scratch, run);
-        else relaxCell<false>(ctx, scratch, run);
-    }
+    ctx.rows->run(*ctx.tasks, ctx.grid, [&](const CellRun& run, int worker) {
+        if (uniform) relaxCell<true>(ctx, scratch[static_cast<std::size_t>(worker)], run);
+        else relaxCell<false>(ctx, scratch[static_cast<std::size_t>(worker)], run);
+    });
 }
 
 void measureDensities(const Vec2* positions, int n, float radius, std::vector<float>& density,

@@ -12,8 +12,9 @@ struct RelaxationScratch {
     std::vector<float> distance, weight;  ///< per candidate r and 1 - r/h of the particle being relaxed
 };
 
-/// One Gauss-Seidel sweep of double density relaxation over all particles, in grid-cell order.
-void relaxDoubleDensity(PassContext& ctx, RelaxationScratch& scratch);
+/// One Gauss-Seidel sweep of double density relaxation over all particles, cell by cell in row-major
+/// order (on several threads through ctx.rows); scratch holds one entry per worker of ctx.tasks.
+void relaxDoubleDensity(PassContext& ctx, std::vector<RelaxationScratch>& scratch);
 
 /// Clavet's density and near-density of n particles at the given positions, with a neighbour search
 /// of its own (allocates: for measurements and queries, not for the step loop).

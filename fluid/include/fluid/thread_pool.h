@@ -1,0 +1,32 @@
+// The built-in TaskSystem: a fixed pool of worker threads plus the calling thread. A World creates
+// one for itself when WorldDef::threads > 1; a game may also create one and share it between worlds
+// (WorldDef::taskSystem), stepping those worlds one after another.
+#pragma once
+
+#include <memory>
+
+#include "fluid/task_system.h"
+
+namespace fluid {
+
+class ThreadPool final : public TaskSystem {
+public:
+    /// A pool of `threads` workers in all: the caller of parallelFor plus threads - 1 new threads
+    /// (threads is clamped to [1, 256]). Idle workers spin briefly, then sleep on a condition variable.
+    explicit ThreadPool(int threads);
+    ~ThreadPool() override;
+    ThreadPool(const ThreadPool&) = delete;
+    ThreadPool& operator=(const ThreadPool&) = delete;
+
+    int workerCount() const override;
+    /// Splits [0, count) into chunks of about max(grain, count / (4 workers)) items that the workers
+    /// claim in turn; the calling thread works too. Runs inline when count <= grain or one worker.
+    /// Not reentrant: call it from one thread at a time, never from inside a task.
+    void parallelFor(int count, int grain, TaskFunction task) override;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fluid
