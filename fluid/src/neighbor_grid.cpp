@@ -15,8 +15,9 @@ std::uint64_t nextPowerOfTwo(std::uint64_t v) {
 
 // Cell coordinate of a value relative to the lowest one, clamped so that far-away (or huge)
 // coordinates stay representable; clamped particles share a cell, and pair loops check distances.
+// Truncation after the clamp to >= 0 is floor, without a libm call.
 std::int32_t cellCoordinate(float value, float lowest, float inverseCell) {
-    const float c = std::floor((value - lowest) * inverseCell);
+    const float c = (value - lowest) * inverseCell;
     constexpr float kMaxCell = 1073741823.0f;  // 2^30 - 1
     return static_cast<std::int32_t>(std::min(std::max(c, 0.0f), kMaxCell));
 }
@@ -32,7 +33,7 @@ void appendRange(std::uint32_t begin, std::uint32_t end, std::vector<int>& out) 
 
 }  // namespace
 
-void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
+void NeighborGrid::build(const Vec2* positions, int n, float cellSize, TaskSystem& tasks) {
     const std::size_t count = static_cast<std::size_t>(n);
     order_.resize(count);
     cellX_.resize(count);
@@ -51,19 +52,31 @@ void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
         return;
     }
 
-    float lowX = positions[0].x, lowY = positions[0].y;
-    for (int i = 1; i < n; ++i) {
-        lowX = std::min(lowX, positions[i].x);
-        lowY = std::min(lowY, positions[i].y);
-    }
+    // Lowest corner and cell coordinates in particle ranges; minima and maxima are exact, so the
+    // per-worker partial results combine to the same value in any order.
+    const std::size_t workers = static_cast<std::size_t>(tasks.workerCount());
+    partialLow_.assign(workers, positions[0]);
+    auto lowest = [&](int begin, int end, int worker) {
+        Vec2& low = partialLow_[static_cast<std::size_t>(worker)];
+        for (int i = begin; i < end; ++i) low = Vec2{std::min(low.x, positions[i].x), std::min(low.y, positions[i].y)};
+    };
+    tasks.parallelFor(n, kGrain, TaskFunction(lowest));
+    float lowX = partialLow_[0].x, lowY = partialLow_[0].y;
+    for (const Vec2& low : partialLow_) lowX = std::min(lowX, low.x), lowY = std::min(lowY, low.y);
     const float inverseCell = 1.0f / cellSize;
+    partialMax_.assign(workers, CellRun{});
+    auto cellsOf = [&](int begin, int end, int worker) {
+        CellRun& high = partialMax_[static_cast<std::size_t>(worker)];
+        for (int i = begin; i < end; ++i) {
+            cellX_[i] = cellCoordinate(positions[i].x, lowX, inverseCell);
+            cellY_[i] = cellCoordinate(positions[i].y, lowY, inverseCell);
+            high.cellX = std::max(high.cellX, cellX_[i]);
+            high.cellY = std::max(high.cellY, cellY_[i]);
+        }
+    };
+    tasks.parallelFor(n, kGrain, TaskFunction(cellsOf));
     std::int32_t maxX = 0, maxY = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-        cellX_[i] = cellCoordinate(positions[i].x, lowX, inverseCell);
-        cellY_[i] = cellCoordinate(positions[i].y, lowY, inverseCell);
-        maxX = std::max(maxX, cellX_[i]);
-        maxY = std::max(maxY, cellY_[i]);
-    }
+    for (const CellRun& high : partialMax_) maxX = std::max(maxX, high.cellX), maxY = std::max(maxY, high.cellY);
     lowX_ = lowX;
     lowY_ = lowY;
     inverseCell_ = inverseCell;
@@ -82,10 +95,11 @@ void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
     bucketStart_.assign(tableSize_ + 1, 0);
 
     // Counting sort by key; stable, so the result depends only on the input order.
-    for (std::size_t i = 0; i < count; ++i) {
-        key_[i] = static_cast<std::uint32_t>(keyOf(cellX_[i], cellY_[i]));
-        ++bucketStart_[key_[i] + 1];
-    }
+    auto keys = [&](int begin, int end, int) {
+        for (int i = begin; i < end; ++i) key_[i] = static_cast<std::uint32_t>(keyOf(cellX_[i], cellY_[i]));
+    };
+    tasks.parallelFor(n, kGrain, TaskFunction(keys));
+    for (std::size_t i = 0; i < count; ++i) ++bucketStart_[key_[i] + 1];
     for (std::uint64_t k = 0; k < tableSize_; ++k) bucketStart_[k + 1] += bucketStart_[k];
     // bucketStart_ now holds starts; use a running cursor per bucket by counting from the start.
     for (std::size_t i = 0; i < count; ++i) {
@@ -97,10 +111,13 @@ void NeighborGrid::build(const Vec2* positions, int n, float cellSize) {
     for (std::uint64_t k = tableSize_; k > 0; --k) bucketStart_[k] = bucketStart_[k - 1];
     bucketStart_[0] = 0;
 
-    for (std::size_t i = 0; i < count; ++i) {
-        sortedCellX_[i] = cellX_[static_cast<std::size_t>(order_[i])];
-        sortedCellY_[i] = cellY_[static_cast<std::size_t>(order_[i])];
-    }
+    auto sortedCells = [&](int begin, int end, int) {
+        for (int i = begin; i < end; ++i) {
+            sortedCellX_[i] = cellX_[static_cast<std::size_t>(order_[i])];
+            sortedCellY_[i] = cellY_[static_cast<std::size_t>(order_[i])];
+        }
+    };
+    tasks.parallelFor(n, kGrain, TaskFunction(sortedCells));
     // Runs of equal cell coordinates (one per bucket when the table is exact).
     int begin = 0;
     for (int i = 1; i <= n; ++i) {
@@ -116,7 +133,6 @@ void NeighborGrid::indexRows() {
     // Exact table: runs are in key order, i.e. row-major, so each row is a contiguous range. A wrapped
     // table has no such order; it is one "row" and the pipeline runs it on one thread.
     const std::size_t rows = exact_ ? static_cast<std::size_t>(rows_) : 1;
-    rowStart_.reserve(bucketStart_.capacity());  // rows <= table size <= that: no growth later
     rowStart_.assign(rows + 1, 0);
     for (const CellRun& r : runs_) ++rowStart_[(exact_ ? static_cast<std::size_t>(r.cellY) : 0) + 1];
     for (std::size_t y = 0; y < rows; ++y) rowStart_[y + 1] += rowStart_[y];

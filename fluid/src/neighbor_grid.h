@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fluid/math.h"
+#include "fluid/task_system.h"
 
 namespace fluid {
 
@@ -25,9 +26,15 @@ struct CellRun {
 
 class NeighborGrid {
 public:
-    /// Sorts n positions into cells of size cellSize. Afterwards order()[i] is the old index of the
-    /// particle that belongs at sorted index i; the caller permutes its columns with it.
-    void build(const Vec2* positions, int n, float cellSize);
+    /// Sorts n positions into cells of size cellSize, with the per-particle loops on tasks (the
+    /// result does not depend on them). Afterwards order()[i] is the old index of the particle that
+    /// belongs at sorted index i; the caller permutes its columns with it.
+    void build(const Vec2* positions, int n, float cellSize, TaskSystem& tasks);
+    /// The same on the calling thread.
+    void build(const Vec2* positions, int n, float cellSize) {
+        SerialTaskSystem serial;
+        build(positions, n, cellSize, serial);
+    }
 
     /// Sorting permutation of the last build.
     const std::vector<int>& order() const { return order_; }
@@ -59,6 +66,9 @@ private:
     std::vector<std::int32_t> sortedCellX_, sortedCellY_;
     std::vector<std::int32_t> cellX_, cellY_;  // unsorted, scratch of build()
     std::vector<std::uint32_t> key_;           // unsorted, scratch of build()
+    std::vector<Vec2> partialLow_;             // per worker, scratch of build()
+    std::vector<CellRun> partialMax_;          // per worker (cellX, cellY used), scratch of build()
+    static constexpr int kGrain = 4096;        // particles per task in build()
     float lowX_ = 0.0f, lowY_ = 0.0f, inverseCell_ = 1.0f;
     std::int32_t maxCellX_ = 0, maxCellY_ = 0;
     std::uint64_t tableSize_ = 1;

@@ -1,6 +1,10 @@
 // Particle columns and stable handles: append, permute all columns together, compact on removal.
 #include "particle_store.h"
 
+#include <algorithm>
+
+#include "passes/parallel_loops.h"
+
 namespace fluid {
 
 ParticleId ParticleStore::add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t col, std::uint64_t user,
@@ -26,24 +30,47 @@ ParticleId ParticleStore::add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t 
     return ParticleId{s, slotGeneration_[s]};
 }
 
+void ParticleStore::reserveMore(std::size_t extra) {
+    const std::size_t needed = position.size() + extra;
+    if (needed <= position.capacity()) return;
+    // Exact for one big fill; geometric for many small ones (no quadratic copying).
+    const std::size_t n = std::max(needed, position.capacity() + position.capacity() / 2);
+    position.reserve(n);
+    previous.reserve(n);
+    velocity.reserve(n);
+    material.reserve(n);
+    color.reserve(n);
+    userData.reserve(n);
+    slot.reserve(n);
+    object.reserve(n);
+}
+
 template <class T>
-void ParticleStore::permuteColumn(std::vector<T>& column, std::vector<T>& scratch, const std::vector<int>& order) {
-    const std::size_t n = column.size();
-    scratch.resize(n);
-    for (std::size_t i = 0; i < n; ++i) scratch[i] = column[static_cast<std::size_t>(order[i])];
+void ParticleStore::permuteColumn(std::vector<T>& column, std::vector<T>& scratch, const std::vector<int>& order,
+                                  TaskSystem& tasks) {
+    scratch.resize(column.size());
+    const T* in = column.data();
+    T* out = scratch.data();
+    const int* o = order.data();
+    forEachParticleRange(tasks, static_cast<int>(column.size()), [&](int begin, int end) {
+        for (int i = begin; i < end; ++i) out[i] = in[o[i]];
+    });
     column.swap(scratch);
 }
 
-void ParticleStore::permute(const std::vector<int>& order) {
-    permuteColumn(position, scratchVec2_, order);
-    permuteColumn(previous, scratchVec2_, order);
-    permuteColumn(velocity, scratchVec2_, order);
-    permuteColumn(material, scratchMaterial_, order);
-    permuteColumn(color, scratchU32_, order);
-    permuteColumn(userData, scratchU64_, order);
-    permuteColumn(slot, scratchU32_, order);
-    permuteColumn(object, scratchI32_, order);
-    for (int i = 0; i < size(); ++i) slotIndex_[slot[static_cast<std::size_t>(i)]] = i;
+void ParticleStore::permute(const std::vector<int>& order, TaskSystem& tasks) {
+    permuteColumn(position, scratchVec2_, order, tasks);
+    permuteColumn(previous, scratchVec2_, order, tasks);
+    permuteColumn(velocity, scratchVec2_, order, tasks);
+    permuteColumn(material, scratchMaterial_, order, tasks);
+    permuteColumn(color, scratchU32_, order, tasks);
+    permuteColumn(userData, scratchU64_, order, tasks);
+    permuteColumn(slot, scratchU32_, order, tasks);
+    permuteColumn(object, scratchI32_, order, tasks);
+    // slot is a permutation of live slots, so the writes are disjoint.
+    forEachParticleRange(tasks, size(), [&](int begin, int end) {
+        for (int i = begin; i < end; ++i) slotIndex_[slot[static_cast<std::size_t>(i)]] = i;
+    });
 }
 
 void ParticleStore::removeMarked(const std::vector<std::uint8_t>& remove) {

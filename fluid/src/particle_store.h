@@ -11,16 +11,23 @@
 
 namespace fluid {
 
+class TaskSystem;
+
 class ParticleStore {
 public:
     int size() const { return static_cast<int>(position.size()); }
+
+    /// Makes room for `extra` more particles in every column at once, so that a large fill takes
+    /// exactly the memory it needs instead of the next power of two.
+    void reserveMore(std::size_t extra);
 
     /// Appends one particle and returns its stable handle.
     ParticleId add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t col, std::uint64_t user,
                    std::int32_t objectId = -1);
 
-    /// Reorders every column so that new index i holds old index order[i] (order is a permutation).
-    void permute(const std::vector<int>& order);
+    /// Reorders every column so that new index i holds old index order[i] (order is a permutation),
+    /// in particle ranges on tasks.
+    void permute(const std::vector<int>& order, TaskSystem& tasks);
 
     /// Removes every particle with remove[i] != 0, keeping the others in order.
     void removeMarked(const std::vector<std::uint8_t>& remove);
@@ -43,7 +50,8 @@ public:
 
 private:
     template <class T>
-    void permuteColumn(std::vector<T>& column, std::vector<T>& scratch, const std::vector<int>& order);
+    void permuteColumn(std::vector<T>& column, std::vector<T>& scratch, const std::vector<int>& order,
+                       TaskSystem& tasks);
 
     // Handle table: slot -> current index (or -1) and generation; freed slots are reused.
     std::vector<std::int32_t> slotIndex_;

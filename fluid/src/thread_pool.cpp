@@ -1,6 +1,6 @@
 // Built-in thread pool. One job at a time: parallelFor publishes the job and bumps a generation
-// counter; every worker thread that sees the new generation claims chunks from a shared atomic
-// cursor until none are left, then checks out. parallelFor returns only after every worker has
+// counter; every worker thread that sees the new generation runs its own chunk, claims any chunk
+// still unclaimed, then checks out. parallelFor returns only after every worker has
 // checked out, so the next job's fields are never written while a worker still reads the last one.
 // Waiting spins first (a substep issues a dozen jobs a few hundred microseconds apart, and waking a
 // sleeping thread costs tens of microseconds), then sleeps on a condition variable.
@@ -45,17 +45,22 @@ struct ThreadPool::Impl {
     // The current job; written only while no worker is inside it.
     TaskFunction* task = nullptr;
     int count = 0, chunkSize = 1, chunks = 0;
-    std::atomic<int> nextChunk{0};
+    std::atomic<bool> claimed[256];
     std::atomic<int> checkedOut{0};  // worker threads done with the current generation
 
+    void runChunk(int c, int worker) {
+        const int begin = c * chunkSize;
+        const int end = std::min(count, begin + chunkSize);
+        (*task)(begin, end, worker);
+    }
+
+    // Worker w first runs chunk w (the same range in every pass, so a particle's data stays in one
+    // core's cache from pass to pass), then takes any chunk a late worker has not claimed yet.
     void runChunks(int worker) {
-        for (;;) {
-            const int c = nextChunk.fetch_add(1, std::memory_order_relaxed);
-            if (c >= chunks) return;
-            const int begin = c * chunkSize;
-            const int end = std::min(count, begin + chunkSize);
-            (*task)(begin, end, worker);
-        }
+        if (worker < chunks && !claimed[worker].exchange(true, std::memory_order_acq_rel)) runChunk(worker, worker);
+        for (int c = 0; c < chunks; ++c)
+            if (!claimed[c].load(std::memory_order_relaxed) && !claimed[c].exchange(true, std::memory_order_acq_rel))
+                runChunk(c, worker);
     }
 
     void workerLoop(int worker) {
@@ -107,12 +112,12 @@ void ThreadPool::parallelFor(int count, int grain, TaskFunction task) {
         task(0, count, 0);
         return;
     }
-    // About four chunks per worker, so that a worker slowed by the OS does not hold up the rest.
-    p.chunkSize = std::max(grain, (count + 4 * p.workers - 1) / (4 * p.workers));
+    // One chunk per worker (fewer when the grain asks for it).
+    p.chunkSize = std::max(grain, (count + p.workers - 1) / p.workers);
     p.chunks = (count + p.chunkSize - 1) / p.chunkSize;
     p.count = count;
     p.task = &task;
-    p.nextChunk.store(0, std::memory_order_relaxed);
+    for (int c = 0; c < p.chunks; ++c) p.claimed[c].store(false, std::memory_order_relaxed);
     p.checkedOut.store(0, std::memory_order_relaxed);
     p.publish();
     p.runChunks(0);

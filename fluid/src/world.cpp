@@ -50,8 +50,8 @@ void runEmit(World::Impl& w, PassContext& ctx) {
 void runGravity(World::Impl&, PassContext& ctx) { applyGravity(ctx); }
 void runPredict(World::Impl&, PassContext& ctx) { predictPositions(ctx); }
 void runGrid(World::Impl& w, PassContext&) {
-    w.grid.build(w.particles.position.data(), w.particles.size(), w.radius);
-    w.particles.permute(w.grid.order());
+    w.grid.build(w.particles.position.data(), w.particles.size(), w.radius, *w.tasks);
+    w.particles.permute(w.grid.order(), *w.tasks);
 }
 void runBoundaries(World::Impl& w, PassContext& ctx);
 void runViscosity(World::Impl& w, PassContext& ctx) { applyViscosity(ctx, w.viscosityScratch); }
@@ -132,10 +132,18 @@ void runSolids(World::Impl& w, PassContext& ctx) {
 // Boundaries pass: container walls, then the hooks' solids, grouped by particle for the relaxation.
 void runBoundaries(World::Impl& w, PassContext& ctx) {
     w.boundaries.clear();
-    // Room for two surfaces per particle (a corner), so that the sample list does not grow as the
-    // fluid moves along the walls.
-    w.boundaries.samples.reserve(2 * static_cast<std::size_t>(w.particles.size()));
     const float reach = w.boundaryKernel.reach();
+    if (w.def.container.enabled) {
+        // Room for every particle that can lie within reach of a wall (twice: corners), so that the
+        // sample list does not grow as the fluid spreads along the walls: the walls' band of width
+        // reach holds at most perimeter * (reach + spacing) / spacing^2 particles, far fewer than the
+        // fluid in a deep tank. Solids' samples grow the list to its high-water mark.
+        const Aabb& box = w.def.container.box;
+        const double perimeter = 2.0 * (double(box.upper.x - box.lower.x) + double(box.upper.y - box.lower.y));
+        const double band = perimeter * (reach + w.spacing) / (double(w.spacing) * w.spacing);
+        const std::size_t bound = static_cast<std::size_t>(std::min(2.0 * w.particles.size(), 2.0 * band + 64.0));
+        w.boundaries.samples.reserve(bound);
+    }
     if (w.def.container.enabled) w.boundaries.addContainerWalls(w.particles, w.materials, w.def.container, reach);
     if (w.hooks) {
         SubstepAccess access(*w.self, ctx.dt);
@@ -213,6 +221,7 @@ Result<int> addSites(World::Impl& w, const std::vector<Vec2>& sites, const FillD
         return r;
     }
     const std::uint32_t color = def.color != 0 ? def.color : w.materials.def(def.material).color;
+    w.particles.reserveMore(sites.size());
     for (const Vec2& p : sites) w.particles.add(p, def.velocity, def.material, color, 0);
     r.value = static_cast<int>(sites.size());
     return r;

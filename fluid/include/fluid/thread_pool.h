@@ -19,8 +19,10 @@ public:
     ThreadPool& operator=(const ThreadPool&) = delete;
 
     int workerCount() const override;
-    /// Splits [0, count) into chunks of about max(grain, count / (4 workers)) items that the workers
-    /// claim in turn; the calling thread works too. Runs inline when count <= grain or one worker.
+    /// Splits [0, count) into one chunk per worker (at least grain items each); worker w runs chunk
+    /// w, so the same items stay on the same core from call to call, and takes over the chunk of a
+    /// worker that has not woken yet. The calling thread is worker 0. Runs inline when count <= grain
+    /// or with one worker.
     /// Not reentrant: call it from one thread at a time, never from inside a task.
     void parallelFor(int count, int grain, TaskFunction task) override;
 
