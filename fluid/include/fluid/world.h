@@ -18,6 +18,7 @@
 #include <memory>
 #include <vector>
 
+#include "fluid/debug_draw.h"
 #include "fluid/material_def.h"
 #include "fluid/object_def.h"
 #include "fluid/math.h"
@@ -163,6 +164,10 @@ public:
     /// the mechanical energy a stress test watches. (The fluid's compression has no such potential to
     /// add: its stiffness is re-chosen every step from the fluid's depth.) A query, O(springs).
     double computeSpringEnergy() const;
+
+    /// Hands particles, springs and the container to a renderer (see fluid/debug_draw.h); flags pick
+    /// what (DebugDrawFlags). Contacts need the coupling (CoupledWorld::debugDraw).
+    void debugDraw(DebugDraw& draw, std::uint32_t flags = kDrawAll) const;
 
     /// Profile of the last step.
     const StepProfile& profile() const;
