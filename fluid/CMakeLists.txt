@@ -3,6 +3,10 @@ add_library(fluid
   src/world.cpp
   src/world_energy.cpp
   src/world_debug_draw.cpp
+  src/world_sources.cpp
+  src/particle_sources.cpp
+  src/emitter.cpp
+  src/passes/mix_colors.cpp
   src/presets.cpp
   src/world_validation.cpp
   src/world_objects.cpp

@@ -45,16 +45,39 @@ float nearPressureOffset(const LatticeSums& s, float nearStiffnessRatio) {
 float compressionConstant(const LatticeSums& s) { return 2.0f / (s.pressureMoment * s.density); }
 
 void MaterialTable::add(const MaterialDef& def, float spacing, float rest, float rho0) {
+    for (std::vector<float>* column : {&restDensity, &pressureRest, &stiffness, &nearStiffness, &sigma, &beta, &mass,
+                                       &friction, &cohesion, &gravityScale, &colorMixing})
+        column->push_back(0.0f);
     defs_.push_back(def);
-    restDensity.push_back(rest);
-    pressureRest.push_back(rho0);
-    stiffness.push_back(def.stiffness);
-    nearStiffness.push_back(def.stiffness * def.nearStiffnessRatio);
-    sigma.push_back(def.viscositySigma);
-    beta.push_back(def.viscosityBeta);
-    mass.push_back(def.density * spacing * spacing);
-    friction.push_back(def.friction);
-    cohesion.push_back(def.cohesion);
+    replace(size() - 1, def, spacing, rest, rho0);
+}
+
+void MaterialTable::replace(int m, const MaterialDef& def, float spacing, float rest, float rho0) {
+    const auto k = static_cast<std::size_t>(m);
+    defs_[k] = def;
+    restDensity[k] = rest;
+    pressureRest[k] = rho0;
+    stiffness[k] = def.stiffness;
+    nearStiffness[k] = def.stiffness * def.nearStiffnessRatio;
+    sigma[k] = def.viscositySigma;
+    beta[k] = def.viscosityBeta;
+    mass[k] = def.density * spacing * spacing;
+    friction[k] = def.friction;
+    cohesion[k] = def.cohesion;
+    gravityScale[k] = def.gravityScale;
+    colorMixing[k] = def.colorMixing;
+}
+
+bool MaterialTable::anyGravityScaled() const {
+    for (float g : gravityScale)
+        if (g != 1.0f) return true;
+    return false;
+}
+
+bool MaterialTable::anyColorMixing() const {
+    for (float c : colorMixing)
+        if (c > 0.0f) return true;
+    return false;
 }
 
 bool MaterialTable::setStepStiffness(float autoStiffness, float maxStiffness) {

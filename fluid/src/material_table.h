@@ -38,6 +38,8 @@ class MaterialTable {
 public:
     /// Adds a material resting at restDensity whose pressure vanishes at pressureRestDensity.
     void add(const MaterialDef& def, float spacing, float restDensity, float pressureRestDensity);
+    /// Replaces material m's parameters (the same derivation as add).
+    void replace(int m, const MaterialDef& def, float spacing, float restDensity, float pressureRestDensity);
     int size() const { return static_cast<int>(defs_.size()); }
     const MaterialDef& def(int m) const { return defs_[static_cast<std::size_t>(m)]; }
 
@@ -63,6 +65,13 @@ public:
     std::vector<float> mass;           ///< particle mass [kg]
     std::vector<float> friction;       ///< Coulomb coefficient [-]
     std::vector<float> cohesion;       ///< share of Clavet's negative pressure kept [-]
+    std::vector<float> gravityScale;   ///< factor on gravity [-]
+    std::vector<float> colorMixing;    ///< colour mixing rate [1/s]
+
+    /// True when some material's gravityScale is not 1 (the gravity pass reads materials).
+    bool anyGravityScaled() const;
+    /// True when some material mixes colours.
+    bool anyColorMixing() const;
 
 private:
     std::vector<MaterialDef> defs_;

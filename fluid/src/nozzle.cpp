@@ -9,9 +9,9 @@
 
 namespace fluid {
 
-void Nozzle::emit(ParticleStore& particles, const NeighborGrid& grid, float spacing, std::uint32_t color, double time,
-                  float dt) {
-    if (!alive || time < def.startTime || time > def.stopTime) return;
+int Nozzle::emit(ParticleStore& particles, const NeighborGrid& grid, float spacing, std::uint32_t color, double time,
+                 float dt, int capacity) {
+    if (!alive || time < def.startTime || time > def.stopTime) return 0;
     const int gridded = static_cast<int>(grid.order().size());
     const int firstNew = std::min(gridded, particles.size());
     auto occupied = [&](Vec2 p) {
@@ -34,17 +34,21 @@ void Nozzle::emit(ParticleStore& particles, const NeighborGrid& grid, float spac
         const float reach = 0.5f * def.width + 2.0f * spacing + advanced;
         grid.gatherInBox(Aabb{def.position - Vec2{reach, reach}, def.position + Vec2{reach, reach}}, spacing, nearby_);
     }
+    int spawned = 0;
     while (advanced >= spacing) {
         advanced -= spacing;
         for (int k = 0; k < perRow; ++k) {
-            if (def.maxParticles > 0 && emitted >= def.maxParticles) return;
+            if (def.maxParticles > 0 && emitted >= def.maxParticles) return spawned;
+            if (spawned >= capacity) continue;  // the world is full: the row is lost, the stream goes on
             const float offset = (static_cast<float>(k) - 0.5f * static_cast<float>(perRow - 1)) * spacing;
             const Vec2 pos = def.position + offset * across + advanced * along;
             if (occupied(pos)) continue;
             particles.add(pos, def.velocity, def.material, color, 0);
             ++emitted;
+            ++spawned;
         }
     }
+    return spawned;
 }
 
 }  // namespace fluid

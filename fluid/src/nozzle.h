@@ -20,8 +20,9 @@ struct Nozzle {
     /// be after its share of the substep, so rows stay one spacing apart. A spot with a particle
     /// closer than half a spacing (fluid piled up at the mouth) is skipped: spawning on top of it would
     /// kick both apart. grid: the last substep's grid over the particles (may be stale by a substep).
-    void emit(ParticleStore& particles, const NeighborGrid& grid, float spacing, std::uint32_t color, double time,
-              float dt);
+    /// At most `capacity` particles are spawned (the world's particle limit); returns how many.
+    int emit(ParticleStore& particles, const NeighborGrid& grid, float spacing, std::uint32_t color, double time,
+             float dt, int capacity);
 
 private:
     std::vector<int> nearby_;  // scratch: particles near the mouth

@@ -2,6 +2,7 @@
 #include "particle_store.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "passes/parallel_loops.h"
 
@@ -27,6 +28,9 @@ ParticleId ParticleStore::add(Vec2 pos, Vec2 vel, MaterialId mat, std::uint32_t 
     userData.push_back(user);
     slot.push_back(s);
     object.push_back(objectId);
+    if (hasDeathTime_) deathTime.push_back(std::numeric_limits<double>::infinity());
+    if (hasBirth_) birth.push_back(nextBirth_++);
+    if (hasStepStart_) stepStart.push_back(pos);
     return ParticleId{s, slotGeneration_[s]};
 }
 
@@ -43,6 +47,36 @@ void ParticleStore::reserveMore(std::size_t extra) {
     userData.reserve(n);
     slot.reserve(n);
     object.reserve(n);
+    if (hasDeathTime_) deathTime.reserve(n);
+    if (hasBirth_) birth.reserve(n);
+    if (hasStepStart_) stepStart.reserve(n);
+}
+
+void ParticleStore::enableDeathTime() {
+    if (hasDeathTime_) return;
+    hasDeathTime_ = true;
+    deathTime.reserve(position.capacity());
+    deathTime.assign(position.size(), std::numeric_limits<double>::infinity());
+}
+
+void ParticleStore::enableBirth() {
+    if (hasBirth_) return;
+    hasBirth_ = true;
+    birth.reserve(position.capacity());
+    birth.resize(position.size());
+    for (std::uint64_t& b : birth) b = nextBirth_++;
+}
+
+void ParticleStore::enableStepStart() {
+    if (hasStepStart_) return;
+    hasStepStart_ = true;
+    stepStart.reserve(position.capacity());
+    stepStart = position;
+}
+
+void ParticleStore::disableStepStart() {
+    hasStepStart_ = false;
+    std::vector<Vec2>().swap(stepStart);
 }
 
 template <class T>
@@ -67,6 +101,9 @@ void ParticleStore::permute(const std::vector<int>& order, TaskSystem& tasks) {
     permuteColumn(userData, scratchU64_, order, tasks);
     permuteColumn(slot, scratchU32_, order, tasks);
     permuteColumn(object, scratchI32_, order, tasks);
+    if (hasDeathTime_) permuteColumn(deathTime, scratchDouble_, order, tasks);
+    if (hasBirth_) permuteColumn(birth, scratchU64_, order, tasks);
+    if (hasStepStart_) permuteColumn(stepStart, scratchVec2_, order, tasks);
     // slot is a permutation of live slots, so the writes are disjoint.
     forEachParticleRange(tasks, size(), [&](int begin, int end) {
         for (int i = begin; i < end; ++i) slotIndex_[slot[static_cast<std::size_t>(i)]] = i;
@@ -91,6 +128,9 @@ void ParticleStore::removeMarked(const std::vector<std::uint8_t>& remove) {
         userData[out] = userData[i];
         slot[out] = slot[i];
         object[out] = object[i];
+        if (hasDeathTime_) deathTime[out] = deathTime[i];
+        if (hasBirth_) birth[out] = birth[i];
+        if (hasStepStart_) stepStart[out] = stepStart[i];
         slotIndex_[slot[i]] = static_cast<std::int32_t>(out);
         ++out;
     }
@@ -102,6 +142,9 @@ void ParticleStore::removeMarked(const std::vector<std::uint8_t>& remove) {
     userData.resize(out);
     slot.resize(out);
     object.resize(out);
+    if (hasDeathTime_) deathTime.resize(out);
+    if (hasBirth_) birth.resize(out);
+    if (hasStepStart_) stepStart.resize(out);
 }
 
 int ParticleStore::indexOf(ParticleId id) const {

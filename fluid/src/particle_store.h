@@ -48,7 +48,31 @@ public:
     std::vector<std::uint32_t> slot;  ///< handle slot of each particle
     std::vector<std::int32_t> object; ///< object id of each particle, -1 = none
 
+    // Optional columns: empty until a feature first needs them (enable*), then size() long and moved
+    // with the others, so a scene that does not use the feature pays no memory for it.
+    std::vector<double> deathTime;     ///< world time the particle expires [s]; +inf = never (lifetimes)
+    std::vector<std::uint64_t> birth;  ///< creation sequence number (ParticleLimitPolicy::destroyOldest)
+    std::vector<Vec2> stepStart;       ///< position at the start of the last step (render interpolation)
+
+    /// Creates the deathTime column (every existing particle lives forever).
+    void enableDeathTime();
+    /// Creates the birth column; existing particles get sequence numbers in index order.
+    void enableBirth();
+    /// Creates the stepStart column from the current positions.
+    void enableStepStart();
+    /// Drops the stepStart column and its memory.
+    void disableStepStart();
+    bool hasDeathTime() const { return hasDeathTime_; }
+    bool hasBirth() const { return hasBirth_; }
+    bool hasStepStart() const { return hasStepStart_; }
+
 private:
+    bool hasDeathTime_ = false;
+    bool hasBirth_ = false;
+    bool hasStepStart_ = false;
+    std::uint64_t nextBirth_ = 0;
+    std::vector<double> scratchDouble_;
+
     template <class T>
     void permuteColumn(std::vector<T>& column, std::vector<T>& scratch, const std::vector<int>& order,
                        TaskSystem& tasks);

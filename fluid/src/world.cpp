@@ -13,10 +13,12 @@
 
 #include "passes/apply_gravity.h"
 #include "passes/collide_container.h"
+#include "passes/mix_colors.h"
 #include "passes/pass_context.h"
 #include "passes/predict_positions.h"
 #include "passes/update_velocities.h"
 #include "lattice_fill.h"
+#include "particle_sources.h"
 #include "world_impl.h"
 #include "world_validation.h"
 
@@ -26,7 +28,7 @@ namespace {
 // Features a scene may lack; a pass runs only when all the features it requires are present.
 enum Feature : unsigned {
     kNone = 0,
-    kHasNozzles = 1u << 0,
+    kHasSources = 1u << 0,     // nozzles, emitters or sinks
     kHasGravity = 1u << 1,
     kHasViscosity = 1u << 2,
     kHasContainer = 1u << 3,
@@ -41,12 +43,7 @@ struct PassEntry {
     void (*run)(World::Impl&, PassContext&);
 };
 
-void runEmit(World::Impl& w, PassContext& ctx) {
-    for (Nozzle& n : w.nozzles) {
-        const std::uint32_t color = w.materials.def(n.def.material).color;
-        n.emit(w.particles, w.grid, w.spacing, color, w.time, ctx.dt);
-    }
-}
+void runEmit(World::Impl& w, PassContext& ctx) { emitAndDrain(w, ctx.dt); }
 void runGravity(World::Impl&, PassContext& ctx) { applyGravity(ctx); }
 void runPredict(World::Impl&, PassContext& ctx) { predictPositions(ctx); }
 void runGrid(World::Impl& w, PassContext&) {
@@ -64,14 +61,14 @@ void runContainer(World::Impl&, PassContext& ctx) { collideContainer(ctx); }
 void runFriction(World::Impl& w, PassContext& ctx) { w.boundaries.applyFriction(w.particles, w.materials, ctx.dt); }
 void runVelocity(World::Impl& w, PassContext& ctx) {
     const int bad = updateVelocities(ctx, w.nonFinite);
-    if (bad > 0) w.removeMarked(w.nonFinite);
+    if (bad > 0) w.removeMarked(w.nonFinite, DestructionReason::nonFinite);
 }
 
 // Particles a solid collider asked to destroy (deep inside it), removed after the velocity pass.
 int removeBuried(World::Impl& w) {
     if (w.buriedCount == 0) return 0;
     const int count = w.buriedCount;
-    w.removeMarked(w.buried);
+    w.removeMarked(w.buried, DestructionReason::solid);
     w.buried.clear();
     w.buriedCount = 0;
     return count;
@@ -79,7 +76,7 @@ int removeBuried(World::Impl& w) {
 
 // Algorithm 1 of Clavet et al. 2005, in order (springs and bodies join in later modules).
 constexpr PassEntry kPipeline[] = {
-    {Pass::emit, kHasNozzles, runEmit},
+    {Pass::emit, kHasSources, runEmit},
     {Pass::gravity, kHasGravity, runGravity},
     {Pass::predict, kNone, runPredict},
     {Pass::grid, kNone, runGrid},
@@ -96,7 +93,11 @@ constexpr PassEntry kPipeline[] = {
 unsigned sceneFeatures(const World::Impl& w) {
     unsigned f = kNone;
     for (const Nozzle& n : w.nozzles)
-        if (n.alive) f |= kHasNozzles;
+        if (n.alive) f |= kHasSources;
+    for (const Emitter& e : w.emitters)
+        if (e.alive) f |= kHasSources;
+    for (const World::Impl::Sink& s : w.sinks)
+        if (s.alive) f |= kHasSources;
     if (w.def.gravity.x != 0.0f || w.def.gravity.y != 0.0f) f |= kHasGravity;
     if (w.materials.anyViscous()) f |= kHasViscosity;
     if (!w.springs.empty() || w.materials.anyViscoelastic()) f |= kHasSprings;
@@ -174,6 +175,7 @@ Result<std::unique_ptr<World>> World::create(const WorldDef& def) {
         impl->ownPool = std::make_unique<ThreadPool>(def.threads);
         impl->tasks = impl->ownPool.get();
     }
+    if (def.maxParticles > 0 && def.limitPolicy == ParticleLimitPolicy::destroyOldest) impl->particles.enableBirth();
     const std::size_t workers = static_cast<std::size_t>(impl->tasks->workerCount());
     impl->relaxationScratch.resize(workers);
     impl->viscosityScratch.resize(workers);
@@ -206,8 +208,14 @@ Result<ParticleId> World::createParticle(const ParticleDef& def) {
     Result<ParticleId> r;
     r.status = validateParticleDef(def, materialCount());
     if (!r.status) return r;
+    if (makeRoomFor(*impl_, 1) < 1) {
+        r.status = Status::error("createParticle: the world holds WorldDef.maxParticles = " +
+                                 std::to_string(impl_->def.maxParticles) + " particles already (policy refuse)");
+        return r;
+    }
     const std::uint32_t color = def.color != 0 ? def.color : impl_->materials.def(def.material).color;
     r.value = impl_->particles.add(def.position, def.velocity, def.material, color, def.userData);
+    setLifetimes(*impl_, particleCount() - 1, def.lifetime);
     return r;
 }
 
@@ -221,9 +229,13 @@ Result<int> addSites(World::Impl& w, const std::vector<Vec2>& sites, const FillD
         return r;
     }
     const std::uint32_t color = def.color != 0 ? def.color : w.materials.def(def.material).color;
-    w.particles.reserveMore(sites.size());
-    for (const Vec2& p : sites) w.particles.add(p, def.velocity, def.material, color, 0);
-    r.value = static_cast<int>(sites.size());
+    // Under the particle limit a fill creates the sites that fit, in lattice order.
+    const int count = makeRoomFor(w, static_cast<int>(sites.size()));
+    const int first = w.particles.size();
+    w.particles.reserveMore(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) w.particles.add(sites[static_cast<std::size_t>(k)], def.velocity, def.material, color, 0);
+    setLifetimes(w, first, def.lifetime);
+    r.value = count;
     return r;
 }
 
@@ -264,7 +276,7 @@ Status World::destroyParticle(ParticleId id) {
     if (index < 0) return Status::error("destroyParticle: the particle does not exist (destroyed already?)");
     std::vector<std::uint8_t> remove(static_cast<std::size_t>(particleCount()), 0);
     remove[static_cast<std::size_t>(index)] = 1;
-    impl_->removeMarked(remove);
+    impl_->removeMarked(remove, DestructionReason::user);
     return Status::ok();
 }
 
@@ -305,10 +317,15 @@ Status World::step(float dt, SolidHooks* hooks) {
     Status s = validateFrameDt(dt);
     if (!s) return s;
     Impl& w = *impl_;
+    if (w.paused) return Status::ok();
     const auto stepStart = std::chrono::steady_clock::now();
     StepProfile& prof = w.profile;
     prof = StepProfile{};
-    if (materialCount() == 0 || (particleCount() == 0 && w.nozzles.empty())) {
+    w.destructionEvents.clear();
+    expireParticles(w);
+    applyPendingForces(w, dt);
+    if (w.particles.hasStepStart()) w.particles.stepStart = w.particles.position;
+    if (materialCount() == 0 || (particleCount() == 0 && w.nozzles.empty() && w.emitters.empty())) {
         // Nothing to simulate; solids still advance by the whole frame.
         if (hooks) {
             SubstepAccess access(*this, dt);
@@ -375,6 +392,12 @@ Status World::step(float dt, SolidHooks* hooks) {
         SubstepAccess access(*this, plan.dt);
         hooks->finishStep(access);
     }
+    if (w.materials.anyColorMixing()) {
+        const auto t0 = std::chrono::steady_clock::now();
+        mixColors(w.particles, w.grid, w.materials, w.radius, dt, w.colorCandidates);
+        prof[Pass::colorMixing].milliseconds += millisecondsSince(t0);
+        ++prof[Pass::colorMixing].runs;
+    }
     w.hooks = nullptr;
     for (const PassProfile& pp : prof.passes) prof.passesRun += pp.runs > 0;
     prof.totalMilliseconds = millisecondsSince(stepStart);
@@ -440,6 +463,14 @@ void World::shiftOrigin(Vec2 newOrigin) {
     w.def.container.box.lower = w.def.container.box.lower - newOrigin;
     w.def.container.box.upper = w.def.container.box.upper - newOrigin;
     for (Nozzle& n : w.nozzles) n.def.position = n.def.position - newOrigin;
+    for (Vec2& x : w.particles.stepStart) x = x - newOrigin;
+    auto shiftRegion = [&](RegionDef& r) {
+        r.box.lower = r.box.lower - newOrigin;
+        r.box.upper = r.box.upper - newOrigin;
+        r.center = r.center - newOrigin;
+    };
+    for (Emitter& e : w.emitters) shiftRegion(e.def.region);
+    for (Impl::Sink& k : w.sinks) shiftRegion(k.def.region);
     w.def.origin.x += newOrigin.x;
     w.def.origin.y += newOrigin.y;
 }

@@ -10,6 +10,7 @@
 #include "fluid/world.h"
 #include "boundary_kernel.h"
 #include "boundary_samples.h"
+#include "emitter.h"
 #include "material_table.h"
 #include "neighbor_grid.h"
 #include "nozzle.h"
@@ -34,6 +35,20 @@ struct World::Impl {
     ParticleStore particles;
     NeighborGrid grid;
     std::vector<Nozzle> nozzles;
+    std::vector<Emitter> emitters;
+    struct Sink {
+        SinkDef def;
+        bool alive = true;
+    };
+    std::vector<Sink> sinks;
+    /// A force applied by the game, waiting for the next step: the particle (by handle) and force/mass.
+    struct PendingForce {
+        ParticleId id;
+        Vec2 acceleration;
+    };
+    std::vector<PendingForce> pendingForces;
+    std::vector<DestructionEvent> destructionEvents;  // since the last step started
+    bool paused = false;
     SubstepPlanner planner;
     StepProfile profile;
     double time = 0.0;
@@ -65,13 +80,13 @@ struct World::Impl {
     std::vector<std::uint8_t> buried;     // solids pass: particles a collider asked to destroy
     int buriedCount = 0;
     std::vector<Vec2> fillSites;          // creation calls: lattice sites
+    std::vector<std::uint8_t> sourceRemoval;  // lifetimes, sinks, the particle limit: particles to drop
+    std::vector<std::uint64_t> birthScratch;  // the particle limit: oldest births
+    std::vector<int> colorCandidates;         // colour mixing: a cell's neighbour candidates
 
     /// Removes the marked particles and every spring that loses an end (all removals go here, so no
-    /// spring can point at a recycled handle slot).
-    void removeMarked(const std::vector<std::uint8_t>& remove) {
-        particles.removeMarked(remove);
-        springs.removeDangling(particles);
-    }
+    /// spring can point at a recycled handle slot, and every removal is reported as an event).
+    void removeMarked(const std::vector<std::uint8_t>& remove, DestructionReason reason = DestructionReason::user);
 };
 
 }  // namespace fluid

@@ -7,6 +7,7 @@
 #include "fluid/world.h"
 #include "lattice_fill.h"
 #include "neighbor_grid.h"
+#include "particle_sources.h"
 #include "world_impl.h"
 #include "world_validation.h"
 
@@ -22,6 +23,16 @@ Result<ObjectId> createObject(World::Impl& w, const std::vector<Vec2>& sites, co
         r.status = Status::error(std::string(call) + ": the shape holds " + std::to_string(sites.size()) +
                                  " particles at this spacing; an object needs at least " +
                                  std::to_string(kMinObjectParticles));
+        return r;
+    }
+    // An object is created whole or not at all: under the particle limit it must fit (refuse), or
+    // fit once the oldest particles make room (destroyOldest).
+    const int limit = w.def.maxParticles, wanted = static_cast<int>(sites.size());
+    const bool fits = limit <= 0 || (w.def.limitPolicy == ParticleLimitPolicy::refuse ? w.particles.size() + wanted <= limit
+                                                                                        : wanted <= limit);
+    if (!fits || makeRoomFor(w, wanted) < wanted) {
+        r.status = Status::error(std::string(call) + ": " + std::to_string(wanted) +
+                                 " particles do not fit under WorldDef.maxParticles = " + std::to_string(limit));
         return r;
     }
     const ObjectId id = static_cast<ObjectId>(w.objects.size());

@@ -87,7 +87,11 @@ Status validateWorldDef(const WorldDef& d) {
         .rule(d.threads >= 1 && d.threads <= 256,
               "WorldDef.threads must be between 1 and 256 (got " + std::to_string(d.threads) + ")")
         .rule(d.taskSystem == nullptr || d.taskSystem->workerCount() >= 1,
-              "WorldDef.taskSystem must report workerCount() >= 1");
+              "WorldDef.taskSystem must report workerCount() >= 1")
+        .atLeast("WorldDef.maxParticles", d.maxParticles, 0)
+        .rule(d.limitPolicy == ParticleLimitPolicy::refuse || d.limitPolicy == ParticleLimitPolicy::destroyOldest,
+              "WorldDef.limitPolicy must be refuse or destroyOldest (got " +
+                  std::to_string(static_cast<int>(d.limitPolicy)) + ")");
     if (d.container.enabled) {
         const Aabb& b = d.container.box;
         c.finite("WorldDef.container.box.lower.x", b.lower.x)
@@ -122,7 +126,9 @@ Status validateMaterialDef(const MaterialDef& d) {
         .nonNegative("MaterialDef.plasticity", d.plasticity)
         .finite("MaterialDef.yieldRatioCompression", d.yieldRatioCompression)
         .below("MaterialDef.yieldRatioCompression", d.yieldRatioCompression, 1.0)
-        .finite("MaterialDef.plasticityCompression", d.plasticityCompression);
+        .finite("MaterialDef.plasticityCompression", d.plasticityCompression)
+        .finite("MaterialDef.gravityScale", d.gravityScale)
+        .nonNegative("MaterialDef.colorMixing", d.colorMixing);
     return c.status();
 }
 
@@ -131,14 +137,17 @@ Status validateParticleDef(const ParticleDef& d, int materialCount) {
     c.finite("ParticleDef.position.x", d.position.x)
         .finite("ParticleDef.position.y", d.position.y)
         .finite("ParticleDef.velocity.x", d.velocity.x)
-        .finite("ParticleDef.velocity.y", d.velocity.y);
+        .finite("ParticleDef.velocity.y", d.velocity.y)
+        .nonNegative("ParticleDef.lifetime", d.lifetime);
     material(c, "ParticleDef.material", d.material, materialCount);
     return c.status();
 }
 
 Status validateFillDef(const FillDef& d, int materialCount) {
     Checker c;
-    c.finite("FillDef.velocity.x", d.velocity.x).finite("FillDef.velocity.y", d.velocity.y);
+    c.finite("FillDef.velocity.x", d.velocity.x)
+        .finite("FillDef.velocity.y", d.velocity.y)
+        .nonNegative("FillDef.lifetime", d.lifetime);
     material(c, "FillDef.material", d.material, materialCount);
     return c.status();
 }
@@ -152,10 +161,42 @@ Status validateNozzleDef(const NozzleDef& d, int materialCount, float spacing) {
         .rule(length(d.velocity) > 0.0f, "NozzleDef.velocity must be nonzero")
         .atLeast("NozzleDef.width", d.width, spacing)
         .atLeast("NozzleDef.maxParticles", d.maxParticles, 0)
+        .nonNegative("NozzleDef.lifetime", d.lifetime)
         .finite("NozzleDef.startTime", d.startTime)
         .rule(!std::isnan(d.stopTime) && d.stopTime >= d.startTime,
               "NozzleDef.stopTime must be >= startTime (got " + describe(d.stopTime) + ")");
     material(c, "NozzleDef.material", d.material, materialCount);
+    return c.status();
+}
+
+Status validateRegionDef(const RegionDef& r, const char* field) {
+    const std::string name(field);
+    if (r.kind == RegionDef::Kind::box) {
+        if (isFinite(r.box.lower) && isFinite(r.box.upper) && r.box.upper.x > r.box.lower.x &&
+            r.box.upper.y > r.box.lower.y)
+            return Status::ok();
+        return Status::error(name + ".box must be finite with upper > lower");
+    }
+    if (r.kind == RegionDef::Kind::circle) {
+        if (isFinite(r.center) && std::isfinite(r.radius) && r.radius > 0.0f) return Status::ok();
+        return Status::error(name + ": center must be finite and radius > 0 (got " + describe(r.radius) + ")");
+    }
+    return Status::error(name + ".kind must be box or circle (got " + std::to_string(static_cast<int>(r.kind)) + ")");
+}
+
+Status validateEmitterDef(const EmitterDef& d, int materialCount) {
+    Status s = validateRegionDef(d.region, "EmitterDef.region");
+    if (!s) return s;
+    Checker c;
+    c.positive("EmitterDef.rate", d.rate)
+        .finite("EmitterDef.velocity.x", d.velocity.x)
+        .finite("EmitterDef.velocity.y", d.velocity.y)
+        .nonNegative("EmitterDef.lifetime", d.lifetime)
+        .atLeast("EmitterDef.maxParticles", d.maxParticles, 0)
+        .finite("EmitterDef.startTime", d.startTime)
+        .rule(!std::isnan(d.stopTime) && d.stopTime >= d.startTime,
+              "EmitterDef.stopTime must be >= startTime (got " + describe(d.stopTime) + ")");
+    material(c, "EmitterDef.material", d.material, materialCount);
     return c.status();
 }
 

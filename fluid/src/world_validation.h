@@ -16,6 +16,9 @@ Status validateParticleDef(const ParticleDef& def, int materialCount);
 Status validateFillDef(const FillDef& def, int materialCount);
 Status validateNozzleDef(const NozzleDef& def, int materialCount, float spacing);
 Status validateFrameDt(float dt);
+/// An emitter's or sink's region; `field` names it in the message.
+Status validateRegionDef(const RegionDef& region, const char* field);
+Status validateEmitterDef(const EmitterDef& def, int materialCount);
 Status validateObjectDef(const ObjectDef& def, int materialCount);
 /// Shapes of fills and objects; `call` names the API call in the message.
 Status validateBoxShape(const Aabb& box, const char* call);

@@ -85,6 +85,13 @@ struct MaterialDef {
 
     /// Default particle colour, 0xAARRGGBB.
     std::uint32_t color = 0xff3080ffu;
+
+    /// Factor on the world's gravity for this material's particles [-] (0 = weightless, -1 = rises).
+    float gravityScale = 1.0f;
+    /// Colour mixing rate between touching particles [1/s] (LiquidFun's colour mixing): each step a
+    /// pair within h moves its colours toward each other by min(1, dt rate (1 - r/h)) of the
+    /// difference, rate the mean of the pair's. 0 = colours never change (the pass is skipped).
+    float colorMixing = 0.0f;
 };
 
 }  // namespace fluid

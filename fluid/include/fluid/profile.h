@@ -18,6 +18,7 @@ enum class Pass : int {
     solids,      ///< collision with rigid bodies through SolidHooks (Clavet §6), then their impulses
     container,   ///< collision with the static container walls
     velocity,    ///< v = (x - xPrev) / dt
+    colorMixing, ///< once per step, after the substeps: neighbours' colours mix (MaterialDef::colorMixing)
     count
 };
 

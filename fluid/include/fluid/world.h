@@ -19,8 +19,11 @@
 #include <vector>
 
 #include "fluid/debug_draw.h"
+#include "fluid/emitter_def.h"
+#include "fluid/events.h"
 #include "fluid/material_def.h"
 #include "fluid/object_def.h"
+#include "fluid/particle_id.h"
 #include "fluid/math.h"
 #include "fluid/profile.h"
 #include "fluid/solid_hooks.h"
@@ -29,12 +32,6 @@
 
 namespace fluid {
 
-/// Stable handle of a particle: valid until the particle is destroyed (then indexOf returns -1).
-struct ParticleId {
-    std::uint32_t slot = 0xffffffffu;
-    std::uint32_t generation = 0;
-};
-
 /// One particle to create.
 struct ParticleDef {
     Vec2 position;             ///< local position [m]
@@ -42,6 +39,7 @@ struct ParticleDef {
     MaterialId material = 0;
     std::uint32_t color = 0;   ///< 0xAARRGGBB; 0 = the material's colour
     std::uint64_t userData = 0;
+    float lifetime = 0.0f;     ///< seconds the particle lives, then it is destroyed [s]; 0 = forever
 };
 
 /// A lattice fill of a shape: particles on a triangular lattice with one site per spacing^2 of area
@@ -50,6 +48,7 @@ struct FillDef {
     MaterialId material = 0;
     Vec2 velocity;             ///< initial velocity of every particle [m/s]
     std::uint32_t color = 0;   ///< 0 = the material's colour
+    float lifetime = 0.0f;     ///< seconds each particle lives [s]; 0 = forever
 };
 
 /// A nozzle that spawns a steady stream: rows of particles across its width, one row each time the
@@ -62,6 +61,7 @@ struct NozzleDef {
     int maxParticles = 0;      ///< stop after spawning this many; 0 = never stop
     float startTime = 0.0f;    ///< world time it starts [s]
     float stopTime = 1e30f;    ///< world time it stops [s]
+    float lifetime = 0.0f;     ///< seconds each particle lives [s]; 0 = forever
 };
 
 /// Handle of a nozzle.
@@ -123,6 +123,60 @@ public:
     Result<NozzleId> createNozzle(const NozzleDef& def);
     /// Removes a nozzle; its particles stay.
     Status destroyNozzle(NozzleId id);
+
+    // ---- Emitters, sinks, lifetimes ----------------------------------------------------------------
+    /// Adds an emitter (see EmitterDef); it spawns during each substep's emit pass.
+    Result<EmitterId> createEmitter(const EmitterDef& def);
+    /// Removes an emitter; its particles stay.
+    Status destroyEmitter(EmitterId id);
+    /// Adds a sink (see SinkDef).
+    Result<SinkId> createSink(const SinkDef& def);
+    /// Removes a sink.
+    Status destroySink(SinkId id);
+    /// Gives the particle at an index a lifetime from now [s] (0 = forever again).
+    Status setLifetime(int index, float lifetime);
+    /// Seconds the particle at an index has left, +inf for one that lives forever [s].
+    double remainingLifetime(int index) const;
+
+    // ---- Forces -----------------------------------------------------------------------------------
+    /// Applies a force [N per metre of depth] to the particle at an index for the whole next step
+    /// (it adds force / mass * dt to the velocity at the start of that step). Forces accumulate until
+    /// the step; the particle is found by handle, so reordering or destroying others does not matter.
+    Status applyForce(int index, Vec2 force);
+    /// The same force on each of count particles from index first.
+    Status applyForce(int first, int count, Vec2 force);
+    /// Changes the velocity of the particle at an index by impulse / mass, at once [N s per metre].
+    Status applyImpulse(int index, Vec2 impulse);
+    /// The same impulse on each of count particles from index first.
+    Status applyImpulse(int first, int count, Vec2 impulse);
+    /// A total force on an object, shared so that every particle gets the same acceleration.
+    Status applyObjectForce(ObjectId id, Vec2 force);
+    /// A total impulse on an object: its momentum changes by impulse, every particle by the same velocity.
+    Status applyObjectImpulse(ObjectId id, Vec2 impulse);
+
+    // ---- Events -----------------------------------------------------------------------------------
+    /// The particles destroyed during the last step and by destroy calls since it (cleared when the
+    /// next step starts), in the order they went. Costs nothing while nothing is destroyed.
+    const std::vector<DestructionEvent>& destructionEvents() const;
+
+    // ---- Run-time control -------------------------------------------------------------------------
+    /// Pauses or resumes the world: a paused world's step() returns at once and changes nothing
+    /// (time included); creation, destruction and queries still work.
+    void setPaused(bool paused);
+    bool paused() const;
+    /// Replaces a material's parameters from the next step on (validated like createMaterial; fails
+    /// for an unknown id). Particles keep their material id; their colour stays as it was created.
+    Status setMaterial(MaterialId id, const MaterialDef& def);
+
+    // ---- Rendering --------------------------------------------------------------------------------
+    /// Keeps each particle's position at the start of every step (8 bytes per particle, off by
+    /// default), so that interpolatedPositions can blend between the last two steps.
+    void setRenderInterpolation(bool enabled);
+    /// Writes particleCount() positions blended between the start (alpha = 0) and the end (alpha = 1)
+    /// of the last step into out, e.g. with alpha = the game's frame-time accumulator over dt. Without
+    /// setRenderInterpolation(true) it writes the current positions. Particles created during the
+    /// last step start where they were created.
+    void interpolatedPositions(float alpha, Vec2* out) const;
 
     /// Advances the world by dt seconds (a game frame; it is split into substeps, see SolverDef).
     /// With hooks, solids collide with the particles after each substep's relaxation and are advanced

@@ -39,6 +39,12 @@ struct SolverDef {
     float maxMoveFraction = 0.25f;
 };
 
+/// What happens when a creation would take the world past WorldDef::maxParticles.
+enum class ParticleLimitPolicy : int {
+    refuse,         ///< createParticle fails; fills, nozzles and emitters create only what fits
+    destroyOldest,  ///< the oldest particles are destroyed to make room (DestructionReason::limit)
+};
+
 /// Everything needed to create a World.
 struct WorldDef {
     /// Rest distance between neighbouring particles [m]; sets particle mass and the kernel radius.
@@ -59,6 +65,10 @@ struct WorldDef {
     /// The game's own job system (fluid/task_system.h), used instead of a pool of the world's own;
     /// not owned, must outlive the world. nullptr = use `threads`.
     TaskSystem* taskSystem = nullptr;
+    /// Most particles the world holds; 0 = no limit. See limitPolicy. [0, 2^31)
+    int maxParticles = 0;
+    /// What creation does once maxParticles is reached.
+    ParticleLimitPolicy limitPolicy = ParticleLimitPolicy::refuse;
 };
 
 }  // namespace fluid
