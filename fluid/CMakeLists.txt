@@ -3,6 +3,7 @@ add_library(fluid
   src/world.cpp
   src/world_energy.cpp
   src/world_debug_draw.cpp
+  src/world_queries.cpp
   src/presets.cpp
   src/world_validation.cpp
   src/world_objects.cpp

@@ -23,6 +23,7 @@
 #include "fluid/object_def.h"
 #include "fluid/math.h"
 #include "fluid/profile.h"
+#include "fluid/query.h"
 #include "fluid/solid_hooks.h"
 #include "fluid/status.h"
 #include "fluid/world_def.h"
@@ -101,6 +102,12 @@ public:
     Status destroyParticle(ParticleId id);
     /// Destroys every particle whose position lies inside the box; returns how many.
     int destroyParticlesInBox(const Aabb& box);
+    /// Destroys every particle whose centre lies in the closed disc; returns how many (0 for a
+    /// non-finite centre or a negative or non-finite radius). Springs losing an end go with them.
+    int destroyParticlesInCircle(Vec2 center, float radius);
+    /// Destroys every particle whose centre lies in the closed convex polygon (either winding); fails on
+    /// the vertices as fillPolygon does, without destroying anything.
+    Result<int> destroyParticlesInPolygon(const Vec2* vertices, int vertexCount);
 
     /// Creates an elastic or plastic object filling a box, a circle or a convex polygon (see ObjectDef):
     /// fails on bad fields, or when the shape holds fewer than 3 particles.
@@ -151,6 +158,31 @@ public:
     ParticleId idAt(int index) const;
     /// Sets the velocity of a particle at an index [m/s] (e.g. for tests and tools).
     Status setVelocity(int index, Vec2 velocity);
+
+    // Queries (fluid/query.h). They test particle centres (ray casts: discs of radius spacing() / 2)
+    // against the current positions by brute force, O(particleCount()) per call with a cheap box reject:
+    // the step's neighbour grid is built before the relaxation moves the particles and goes stale on
+    // every create or destroy, so it cannot be trusted between steps. Indices reported are valid until
+    // the next step or destroy call. Queries never allocate except the std::vector overloads, which
+    // clear out and may grow it. A degenerate shape (non-finite, negative radius, lower > upper) or
+    // ray (zero length, non-finite) finds nothing.
+
+    /// Reports every particle whose centre lies in the closed box, in increasing index order.
+    void queryAabb(const Aabb& box, ParticleQueryCallback& callback) const;
+    void queryAabb(const Aabb& box, std::vector<int>& out) const;
+    /// Reports every particle whose centre lies in the closed disc (centre and radius [m]).
+    void queryCircle(Vec2 center, float radius, ParticleQueryCallback& callback) const;
+    void queryCircle(Vec2 center, float radius, std::vector<int>& out) const;
+    /// Reports every particle whose centre lies in the closed convex polygon (at least 3 finite
+    /// vertices, either winding); fails, reporting nothing, on a null, short, non-finite or non-convex one.
+    Status queryPolygon(const Vec2* vertices, int vertexCount, ParticleQueryCallback& callback) const;
+    Status queryPolygon(const Vec2* vertices, int vertexCount, std::vector<int>& out) const;
+    /// The first particle disc the segment p1 -> p2 enters (smallest fraction, then smallest index);
+    /// false, hit untouched, when there is none.
+    bool rayCastFirst(Vec2 p1, Vec2 p2, ParticleRayHit& hit) const;
+    /// Reports every disc the segment enters in increasing fraction, ties in increasing index, without
+    /// allocating (sorting in fixed batches: O(particleCount()) per 128 hits).
+    void rayCastAll(Vec2 p1, Vec2 p2, ParticleRayCallback& callback) const;
 
     /// Clavet's kernel density rho_i = sum_j (1 - r_ij/h)^2 of every particle at the current
     /// positions (a query with its own neighbour search; allocates, not for the step loop) [-].
