@@ -4,6 +4,7 @@ add_library(fluid
   src/world_energy.cpp
   src/world_debug_draw.cpp
   src/world_queries.cpp
+  src/surface_extraction.cpp
   src/presets.cpp
   src/world_validation.cpp
   src/world_objects.cpp

@@ -16,6 +16,7 @@ add_executable(fluid-tests
   fluid/springs_test.cpp
   fluid/threads_test.cpp
   fluid/queries_test.cpp
+  fluid/surface_test.cpp
 )
 target_link_libraries(fluid-tests PRIVATE fluid Catch2::Catch2)
 # Tests may reach the library's internals (grid, lattice sums) to check them against references.
