@@ -7,6 +7,8 @@ add_library(fluid
   src/particle_sources.cpp
   src/emitter.cpp
   src/passes/mix_colors.cpp
+  src/world_queries.cpp
+  src/surface_extraction.cpp
   src/presets.cpp
   src/world_validation.cpp
   src/world_objects.cpp
