@@ -1,0 +1,146 @@
+// fluid-viewer's command line (see viewer_options.h).
+#include "viewer_options.h"
+
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstdlib>
+
+#include "scenes/scene_registry.h"
+
+namespace viewer {
+namespace {
+
+bool parseInt(const std::string& text, long long min, long long max, int& out) {
+    if (text.empty()) return false;
+    errno = 0;
+    char* end = nullptr;
+    const long long value = std::strtoll(text.c_str(), &end, 10);
+    if (errno != 0 || *end != '\0' || value < min || value > max) return false;
+    out = static_cast<int>(value);
+    return true;
+}
+
+bool parsePositive(const std::string& text, float& out) {
+    if (text.empty()) return false;
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (errno != 0 || *end != '\0' || !std::isfinite(value) || !(value > 0.0)) return false;
+    const float asFloat = static_cast<float>(value);
+    if (!(asFloat > 0.0f) || !std::isfinite(asFloat)) return false;
+    out = asFloat;
+    return true;
+}
+
+// "WxH" with both sides from 64 to 8192 pixels.
+bool parseWindowSize(const std::string& text, int& width, int& height) {
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos) return false;
+    return parseInt(text.substr(0, x), 64, 8192, width) && parseInt(text.substr(x + 1), 64, 8192, height);
+}
+
+}  // namespace
+
+std::string viewerHelpText() {
+    std::string text =
+        "usage: fluid-viewer [flags]\n"
+        "Shows a registered scene in a window: particles, springs, Box2D fixtures and the tank.\n"
+        "\n"
+        "  --list            print the scene names, one per line, and exit\n"
+        "  --scene NAME      scene to open (default dam_break)\n"
+        "  --particles N     about N particles, N > 0 (default: the scene's)\n"
+        "  --threads T       threads of the fluid step, 1 <= T <= 256 (default 1)\n"
+        "  --substeps K      substeps per frame, K >= 0; 0 = the solver's adaptive choice (default 0)\n"
+        "  --dt S            frame length in seconds, S > 0 (default 1/60)\n"
+        "  --color MODE      particle colours: speed, density or material (default speed)\n"
+        "  --window WxH      window size in pixels, 64..8192 each (default 960x640)\n"
+        "  --frames N        run N >= 1 frames, then exit (default: until closed)\n"
+        "  --screenshot PATH save the last frame: PNG if PATH ends in .png, otherwise BMP\n"
+        "  --software        use SDL's software renderer (also the fallback when no accelerated one works)\n"
+        "  --help            print this text and exit\n"
+        "\n"
+        "keys: space pause/resume, n one step while paused, r reset, left/right or tab/shift-tab\n"
+        "previous/next scene, t threads 1 <-> 2, c colour mode, escape or q quit.\n"
+        "mouse: left button drags a dynamic body, right button pours water (material 0).\n"
+        "Exit status: 0 ok, 1 SDL or the scene failed, 2 bad command line.\n"
+        "\n"
+        "scenes:\n";
+    for (const scenes::SceneInfo& info : scenes::sceneList()) {
+        text += "  ";
+        text += info.name;
+        text += " - ";
+        text += info.description;
+        text += '\n';
+    }
+    return text;
+}
+
+ViewerParseResult parseViewerCommandLine(int argc, char** argv) {
+    ViewerParseResult result;
+    ViewerOptions& o = result.options;
+    auto fail = [&result](const std::string& message) {
+        result.ok = false;
+        result.error = message;
+        return result;
+    };
+
+    for (int i = 1; i < argc; ++i) {
+        std::string flag = argv[i] ? argv[i] : "";
+        std::string value;
+        bool hasInlineValue = false;
+        const std::size_t equals = flag.find('=');
+        if (flag.rfind("--", 0) == 0 && equals != std::string::npos) {
+            value = flag.substr(equals + 1);
+            flag = flag.substr(0, equals);
+            hasInlineValue = true;
+        }
+        const bool takesValue = flag == "--scene" || flag == "--particles" || flag == "--threads" ||
+                                flag == "--substeps" || flag == "--dt" || flag == "--color" ||
+                                flag == "--window" || flag == "--frames" || flag == "--screenshot";
+        const bool isSwitch = flag == "--help" || flag == "-h" || flag == "--list" || flag == "--software";
+        if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
+        if (isSwitch && hasInlineValue) return fail(flag + " takes no value");
+        if (takesValue && !hasInlineValue) {
+            if (i + 1 >= argc || !argv[i + 1]) return fail(flag + " needs a value (see --help)");
+            value = argv[++i];
+        }
+
+        scenes::SceneOptions& s = o.sceneOptions;
+        if (flag == "--help" || flag == "-h") {
+            o.help = true;
+        } else if (flag == "--list") {
+            o.list = true;
+        } else if (flag == "--software") {
+            o.software = true;
+        } else if (flag == "--scene") {
+            if (!scenes::findScene(value)) return fail("--scene: unknown scene '" + value + "' (see --list)");
+            o.scene = value;
+        } else if (flag == "--particles") {
+            if (!parseInt(value, 1, INT_MAX, s.particles))
+                return fail("--particles must be an integer > 0 (got " + value + ")");
+        } else if (flag == "--threads") {
+            if (!parseInt(value, 1, 256, s.threads))
+                return fail("--threads must be an integer from 1 to 256 (got " + value + ")");
+        } else if (flag == "--substeps") {
+            if (!parseInt(value, 0, INT_MAX, s.substeps))
+                return fail("--substeps must be an integer >= 0, 0 = adaptive (got " + value + ")");
+        } else if (flag == "--dt") {
+            if (!parsePositive(value, s.dt)) return fail("--dt must be a positive number of seconds (got " + value + ")");
+        } else if (flag == "--color") {
+            if (!colorModeFromName(value.c_str(), o.color))
+                return fail("--color must be speed, density or material (got " + value + ")");
+        } else if (flag == "--window") {
+            if (!parseWindowSize(value, o.windowWidth, o.windowHeight))
+                return fail("--window must be WxH with W and H integers from 64 to 8192 (got " + value + ")");
+        } else if (flag == "--frames") {
+            if (!parseInt(value, 1, INT_MAX, o.frames)) return fail("--frames must be an integer >= 1 (got " + value + ")");
+        } else if (flag == "--screenshot") {
+            if (value.empty()) return fail("--screenshot needs a file name");
+            o.screenshot = value;
+        }
+    }
+    return result;
+}
+
+}  // namespace viewer

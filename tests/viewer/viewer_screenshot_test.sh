@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Runs fluid-viewer headless under Xvfb on dam_break for 5 frames, saves a screenshot and checks it with
+# viewer-screenshot-check; then checks that the checker rejects an all-black image and the screenshot
+# mirrored left to right (so the test can fail). Arguments: fluid-viewer, viewer-screenshot-check, xvfb-run.
+set -euo pipefail
+viewer="$1"
+checker="$2"
+xvfb_run="$3"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+timeout 25 "$xvfb_run" -a -s "-screen 0 1024x768x24" "$viewer" --scene dam_break --particles 2000 --frames 5 \
+    --screenshot "$work/shot.png"
+echo "screenshot:"
+"$checker" "$work/shot.png"
+
+"$checker" --write-blank "$work/blank.png" 960 640
+"$checker" --write-mirrored "$work/shot.png" "$work/mirrored.png"
+for negative in blank mirrored; do
+    echo "$negative image (must fail):"
+    if "$checker" "$work/$negative.png"; then
+        echo "viewer_screenshot_test: the checker accepted the $negative image" >&2
+        exit 1
+    fi
+done
+echo "viewer_screenshot_test: ok"
