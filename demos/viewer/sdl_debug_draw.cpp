@@ -26,8 +26,7 @@ void SdlFluidDraw::drawParticles(const fluid::Vec2* positions, const std::uint32
                                  float radius) {
     if (count <= 0 || !positions) return;
     const std::uint32_t* use = overrideColors_ && overrideCount_ == count ? overrideColors_ : colors;
-    // A little more than the particle's own half spacing, so a rest lattice reads as a body of water.
-    const float half = std::max(0.75f, 1.3f * radius * camera_->scale());
+    const float half = std::max(0.75f, particleScale_ * radius * camera_->scale());
     vertices_.resize(std::size_t(count) * 4);
     indices_.resize(std::size_t(count) * 6);
     for (int i = 0; i < count; ++i) {

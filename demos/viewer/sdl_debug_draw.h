@@ -26,6 +26,10 @@ public:
         overrideCount_ = count;
     }
 
+    /// Half the side of a particle's square as a multiple of the radius drawParticles is given (half a
+    /// spacing): 1.3 (the default) makes a rest lattice read as a body of water, less leaves gaps.
+    void setParticleScale(float scale) { particleScale_ = scale; }
+
     void drawParticles(const fluid::Vec2* positions, const std::uint32_t* colors, int count, float radius) override;
     void drawSegment(fluid::Vec2 a, fluid::Vec2 b, std::uint32_t color) override;
     void drawContact(fluid::Vec2 point, fluid::Vec2 normal, std::uint32_t color) override;
@@ -35,6 +39,7 @@ private:
     const Camera* camera_;
     const std::uint32_t* overrideColors_ = nullptr;
     int overrideCount_ = 0;
+    float particleScale_ = 1.3f;
     std::vector<SDL_Vertex> vertices_;  // reused from frame to frame
     std::vector<int> indices_;
 };

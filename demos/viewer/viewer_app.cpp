@@ -219,8 +219,11 @@ bool ViewerApp::render(bool capture) {
     const fluid::World& world = scene_->world();
     computeParticleColors(world, hud_.color, densities_, colors_);
     if (!colors_.empty()) fluidDraw_->overrideColors(colors_.data(), static_cast<int>(colors_.size()));
-    world.debugDraw(*fluidDraw_, fluid::kDrawContainer | fluid::kDrawParticles);
-    world.debugDraw(*fluidDraw_, fluid::kDrawSprings);  // springs over the particles they join
+    // Springs first, then the particles a little smaller than usual, so the mesh shows between them.
+    const bool springs = world.springCount() > 0;
+    world.debugDraw(*fluidDraw_, fluid::kDrawContainer | fluid::kDrawSprings);
+    fluidDraw_->setParticleScale(springs ? 0.7f : 1.3f);
+    world.debugDraw(*fluidDraw_, fluid::kDrawParticles);
     drawTank();
     if (b2World* bodies = scene_->box2dWorld()) box2dDraw_->drawFixtures(*bodies);
     drawHud(renderer_, panel_, *scene_, hud_);
