@@ -8,10 +8,9 @@ if(NOT VIEWER_STB_FOUND)
   message(STATUS "libstb (pkg-config stb) not found: no viewer")
   return()
 endif()
-add_executable(fluid-viewer
-  main.cpp
+# Everything but the window and its loop, in a library of its own so tests/viewer can test the pieces.
+add_library(viewer_parts STATIC
   viewer_options.cpp
-  viewer_app.cpp
   camera.cpp
   bitmap_font.cpp
   particle_colors.cpp
@@ -21,5 +20,8 @@ add_executable(fluid-viewer
   hud.cpp
   screenshot.cpp
 )
-target_link_libraries(fluid-viewer PRIVATE scenes SDL2::SDL2 PkgConfig::VIEWER_STB)
+target_include_directories(viewer_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(viewer_parts PUBLIC scenes SDL2::SDL2 PRIVATE PkgConfig::VIEWER_STB)
+add_executable(fluid-viewer main.cpp viewer_app.cpp)
+target_link_libraries(fluid-viewer PRIVATE viewer_parts)
 message(STATUS "SDL2 found: building fluid-viewer")

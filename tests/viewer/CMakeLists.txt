@@ -1,9 +1,15 @@
-# The viewer's screenshot test: fluid-viewer under Xvfb, checked by viewer-screenshot-check. Added by the
-# top-level CMakeLists.txt only when fluid-viewer is built; registered only when xvfb-run is found.
+# The viewer's tests. Added by the top-level CMakeLists.txt only when fluid-viewer is built.
+# viewer-tests: the pieces without a window (mouse tools, camera, font, colours, command line).
+find_package(Catch2 REQUIRED)
+include(Catch)
+add_executable(viewer-tests ${PROJECT_SOURCE_DIR}/tests/main.cpp viewer_tools_test.cpp viewer_parts_test.cpp)
+target_link_libraries(viewer-tests PRIVATE viewer_parts Catch2::Catch2)
+catch_discover_tests(viewer-tests)
+
+# The screenshot test: fluid-viewer under Xvfb, checked by viewer-screenshot-check; only with xvfb-run.
 add_executable(viewer-screenshot-check screenshot_check.cpp)
 target_include_directories(viewer-screenshot-check PRIVATE ${PROJECT_SOURCE_DIR}/demos/viewer)
 target_link_libraries(viewer-screenshot-check PRIVATE PkgConfig::VIEWER_STB)
-
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME "viewer screenshot shows the dam_break column"
