@@ -1,7 +1,8 @@
 # Installs the Debian packages the build needs, only when some are missing. Sourced by demo.sh and test.sh.
 # apt-get runs as root directly, otherwise through sudo; nothing is installed when everything is there.
 
-FLUID_DEBIAN_PACKAGES=(cmake g++ make pkg-config catch2 libstb-dev libbox2d-dev libbenchmark-dev)
+FLUID_DEBIAN_PACKAGES=(cmake g++ make pkg-config catch2 libstb-dev libbox2d-dev libbenchmark-dev
+                       libsdl2-dev xvfb xauth)  # the viewer and its screenshot test under Xvfb
 
 fluid_install_deps() {
     local missing=() package

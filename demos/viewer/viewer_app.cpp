@@ -254,6 +254,13 @@ int ViewerApp::run() {
     }
     std::fprintf(stderr, "fluid-viewer: scene %s, %d particles\n", scene_->name(), scene_->world().particleCount());
 
+    for (char key : options_.press) {
+        SDL_Event event{};
+        event.type = SDL_KEYDOWN;
+        event.key.keysym.sym = key == '<' ? SDLK_LEFT : key == '>' ? SDLK_RIGHT : SDL_Keycode(key);
+        SDL_PushEvent(&event);  // handled with the first frame's events, in order
+    }
+
     bool failed = false;
     bool captured = false;
     for (int frame = 1; !quit_; ++frame) {

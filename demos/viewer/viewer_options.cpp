@@ -58,6 +58,8 @@ std::string viewerHelpText() {
         "  --frames N        run N >= 1 frames, then exit (default: until closed)\n"
         "  --screenshot PATH save the last frame: PNG if PATH ends in .png, otherwise BMP\n"
         "  --software        use SDL's software renderer (also the fallback when no accelerated one works)\n"
+        "  --press KEYS      press these keys before the first frame: space n r t c q, < and > for the\n"
+        "                    arrows (e.g. --press '>>t': two scenes on, then two threads)\n"
         "  --help            print this text and exit\n"
         "\n"
         "keys: space pause/resume, n one step while paused, r reset, left/right or tab/shift-tab\n"
@@ -97,7 +99,8 @@ ViewerParseResult parseViewerCommandLine(int argc, char** argv) {
         }
         const bool takesValue = flag == "--scene" || flag == "--particles" || flag == "--threads" ||
                                 flag == "--substeps" || flag == "--dt" || flag == "--color" ||
-                                flag == "--window" || flag == "--frames" || flag == "--screenshot";
+                                flag == "--window" || flag == "--frames" || flag == "--screenshot" ||
+                                flag == "--press";
         const bool isSwitch = flag == "--help" || flag == "-h" || flag == "--list" || flag == "--software";
         if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
         if (isSwitch && hasInlineValue) return fail(flag + " takes no value");
@@ -135,6 +138,10 @@ ViewerParseResult parseViewerCommandLine(int argc, char** argv) {
                 return fail("--window must be WxH with W and H integers from 64 to 8192 (got " + value + ")");
         } else if (flag == "--frames") {
             if (!parseInt(value, 1, INT_MAX, o.frames)) return fail("--frames must be an integer >= 1 (got " + value + ")");
+        } else if (flag == "--press") {
+            if (value.find_first_not_of(" nrtcq<>") != std::string::npos)
+                return fail("--press takes the keys space, n, r, t, c, q, < and > (got " + value + ")");
+            o.press = value;
         } else if (flag == "--screenshot") {
             if (value.empty()) return fail("--screenshot needs a file name");
             o.screenshot = value;

@@ -20,6 +20,9 @@ struct ViewerOptions {
     int windowWidth = 960;     ///< [pixels]
     int windowHeight = 640;    ///< [pixels]
     bool software = false;     ///< use SDL's software renderer even when an accelerated one exists
+    /// Keys pressed before the first frame, one character each (the keys' own letters, ' ' for space,
+    /// '<' and '>' for the left and right arrows), e.g. to test scene switching headless.
+    std::string press;
     ColorMode color = ColorMode::speed;
 };
 

@@ -66,7 +66,7 @@ TEST_CASE("every glyph the panel needs exists and differs from every other", "[v
     CHECK(viewer::textWidth("ab", 2) == 22);
 }
 
-TEST_CASE("slow water is water-coloured for the screenshot check; fast water, walls and background are not",
+TEST_CASE("slow water is water-coloured for the screenshot check, fast water, walls and background are not",
           "[viewer]") {
     const auto water = [](std::uint32_t argb) {
         return viewer::looksLikeWater(std::uint8_t(argb >> 16), std::uint8_t(argb >> 8), std::uint8_t(argb));
@@ -86,7 +86,8 @@ TEST_CASE("slow water is water-coloured for the screenshot check; fast water, wa
 TEST_CASE("the command line takes fluid-demo's scene flags and rejects bad values naming the flag", "[viewer]") {
     const viewer::ViewerParseResult good = parse({"--scene", "jelly_drop", "--particles=3000", "--threads", "2",
                                                   "--substeps", "8", "--dt", "0.01", "--window", "1280x720",
-                                                  "--frames", "5", "--screenshot", "a.png", "--color", "density"});
+                                                  "--frames", "5", "--screenshot", "a.png", "--color", "density",
+                                                  "--press", "> t"});
     REQUIRE(good.ok);
     CHECK(good.options.scene == "jelly_drop");
     CHECK(good.options.sceneOptions.particles == 3000);
@@ -98,6 +99,7 @@ TEST_CASE("the command line takes fluid-demo's scene flags and rejects bad value
     CHECK(good.options.frames == 5);
     CHECK(good.options.screenshot == "a.png");
     CHECK(good.options.color == viewer::ColorMode::density);
+    CHECK(good.options.press == "> t");
 
     const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
         {{"--particles", "0"}, "--particles"}, {{"--threads", "300"}, "--threads"},
@@ -106,7 +108,7 @@ TEST_CASE("the command line takes fluid-demo's scene flags and rejects bad value
         {{"--window", "10x10"}, "--window"},   {{"--frames", "0"}, "--frames"},
         {{"--scene", "nope"}, "--scene"},      {{"--color", "red"}, "--color"},
         {{"--frames"}, "--frames"},            {{"--bogus"}, "--bogus"},
-        {{"--software=1"}, "--software"},
+        {{"--software=1"}, "--software"},      {{"--press", "x"}, "--press"},
     };
     for (const auto& [args, flag] : bad) {
         const viewer::ViewerParseResult r = parse(args);

@@ -38,7 +38,7 @@ float nearestOther(const fluid::World& world, int index) {
 
 }  // namespace
 
-TEST_CASE("dragging a crate pulls it to the cursor; releasing leaves the world's bodies and joints as they were",
+TEST_CASE("dragging a crate pulls it to the cursor, and releasing leaves the world's bodies and joints as they were",
           "[viewer]") {
     std::unique_ptr<scenes::Scene> scene = makeScene("floating_crates", 2000);
     b2World& world = *scene->box2dWorld();
