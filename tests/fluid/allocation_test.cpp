@@ -42,8 +42,44 @@ long long allocationsAfterWarmUp(int threads) {
     return during;
 }
 
+// A steady stream: an emitter pours, particles live 1.5 s, a sink drains the floor, colours mix, the
+// game pushes particles every frame; once the count is steady nothing is allocated.
+long long streamAllocationsAfterWarmUp() {
+    using namespace fluid;
+    WorldDef def;
+    def.particleSpacing = 0.02f;
+    def.container.enabled = true;
+    def.container.box = Aabb{{0, 0}, {1, 1.5f}};
+    auto w = std::move(World::create(def).value);
+    MaterialDef dye;
+    dye.colorMixing = 2.0f;
+    dye.gravityScale = 0.8f;
+    w->createMaterial(dye);
+    EmitterDef e;
+    e.region = RegionDef::makeBox(Aabb{{0.1f, 1.2f}, {0.3f, 1.4f}});
+    e.rate = 1500.0f;
+    e.lifetime = 1.5f;
+    w->createEmitter(e);
+    SinkDef sink;
+    sink.region = RegionDef::makeBox(Aabb{{0.8f, 0.0f}, {1.0f, 0.3f}});
+    w->createSink(sink);
+    auto frame = [&] {
+        if (w->particleCount() > 10) w->applyForce(0, 10, Vec2{0.01f, 0.0f});
+        w->step(1.0f / 60.0f);
+    };
+    for (int k = 0; k < 240; ++k) frame();  // warm-up: the stream and its buffers reach steady state
+    const long long before = gAllocations;
+    for (int k = 0; k < 60; ++k) frame();
+    const long long during = gAllocations - before;
+    std::printf("allocations in 60 steps of a steady stream (emitter, lifetimes, sink, colour mixing, forces): %lld "
+                "(particles %d)\n",
+                during, w->particleCount());
+    return during;
+}
+
 int main() {
     long long total = 0;
     for (int threads : {1, 2}) total += allocationsAfterWarmUp(threads);
+    total += streamAllocationsAfterWarmUp();
     return total == 0 ? 0 : 1;
 }
