@@ -10,6 +10,13 @@
 // where local (0, 0) lies in the caller's global (double) frame. Keep the fluid near the local origin
 // (shiftOrigin moves it, like b2World::ShiftOrigin) and float precision stays that of a scene at zero.
 //
+// Threads: a World is not shared between threads. step() may use several threads internally (WorldDef::
+// threads or taskSystem) but returns only when all of them are done, so from the caller's side a World is
+// used like any other object: one call at a time. While a step runs (for example on the game's job
+// system), no other call on the same world may start, and the views (positions(), velocities(), ...)
+// must not be read; after it returns they hold the completed step until the next mutating call.
+// Different worlds are independent and may step on different threads at the same time.
+//
 // Errors: no exception leaves the API; calls that can fail return Status or Result with a message
 // naming the bad field, and leave the world unchanged.
 #pragma once
