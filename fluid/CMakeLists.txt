@@ -6,6 +6,7 @@ add_library(fluid
   src/presets.cpp
   src/world_validation.cpp
   src/world_objects.cpp
+  src/world_snapshot.cpp
   src/spring_store.cpp
   src/passes/apply_springs.cpp
   src/particle_store.cpp

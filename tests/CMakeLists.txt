@@ -15,6 +15,7 @@ add_executable(fluid-tests
   fluid/particles_test.cpp
   fluid/springs_test.cpp
   fluid/threads_test.cpp
+  fluid/snapshot_test.cpp
 )
 target_link_libraries(fluid-tests PRIVATE fluid Catch2::Catch2)
 # Tests may reach the library's internals (grid, lattice sums) to check them against references.

@@ -53,7 +53,36 @@ public:
     /// Appends every sorted particle index whose cell overlaps the box grown by margin [m].
     void gatherInBox(const Aabb& box, float margin, std::vector<int>& out) const;
 
+    /// Calls visit(name, value) on everything a later query reads (not build()'s scratch): for World
+    /// snapshots, since a nozzle queries the last substep's grid before the next one is built.
+    template <class Visitor>
+    void forEachState(Visitor&& visit) { visitState(*this, visit); }
+    template <class Visitor>
+    void forEachState(Visitor&& visit) const { visitState(*this, visit); }
+    /// True when the state is one build() could have made: array sizes agree, runs and buckets lie
+    /// within the particles, the table is a power of two no wider than it (every query stays in range).
+    bool consistent() const;
+
 private:
+    // Every member that is not build()'s scratch must be listed here (snapshot).
+    template <class Self, class Visitor>
+    static void visitState(Self& s, Visitor& visit) {
+        visit("grid.order", s.order_);
+        visit("grid.runs", s.runs_);
+        visit("grid.rowStart", s.rowStart_);
+        visit("grid.bucketStart", s.bucketStart_);
+        visit("grid.sortedCellX", s.sortedCellX_);
+        visit("grid.sortedCellY", s.sortedCellY_);
+        visit("grid.lowX", s.lowX_);
+        visit("grid.lowY", s.lowY_);
+        visit("grid.inverseCell", s.inverseCell_);
+        visit("grid.maxCellX", s.maxCellX_);
+        visit("grid.maxCellY", s.maxCellY_);
+        visit("grid.tableSize", s.tableSize_);
+        visit("grid.width", s.width_);
+        visit("grid.rows", s.rows_);
+        visit("grid.exact", s.exact_);
+    }
     void indexRows();
     std::uint64_t keyOf(std::int64_t ix, std::int64_t iy) const {
         return static_cast<std::uint64_t>(iy * width_ + ix) & (tableSize_ - 1);

@@ -36,9 +36,23 @@ public:
     int indexOf(ParticleId id) const;
     /// Current index of the particle holding a handle slot, -1 when that slot is free.
     int indexOfSlot(std::uint32_t s) const { return slotIndex_[s]; }
+    /// Number of handle slots (taken or free).
+    std::size_t slotCount() const { return slotIndex_.size(); }
     ParticleId idAt(int index) const;
 
+    /// Calls visit(name, array) on every column and then on the handle table (slot -> index,
+    /// generation, free slots, in that order): all the store's state, for World snapshots.
+    template <class Visitor>
+    void forEachColumn(Visitor&& visit) { visitColumns(*this, visit); }
+    template <class Visitor>
+    void forEachColumn(Visitor&& visit) const { visitColumns(*this, visit); }
+    /// Why the columns and the handle table could not have come from add/permute/removeMarked, or
+    /// nullptr when they could: columns of one length, each particle's slot mapping back to it, every
+    /// other slot free and listed once in the free list (snapshot validation).
+    const char* inconsistency() const;
+
     // Columns, all size() long. Positions are local floats [m], velocities [m/s].
+    // Every column must be listed in forEachColumn (snapshot), in visitColumns below.
     std::vector<Vec2> position;
     std::vector<Vec2> previous;  ///< position at the start of the substep (Clavet's xPrev)
     std::vector<Vec2> velocity;
@@ -49,11 +63,26 @@ public:
     std::vector<std::int32_t> object; ///< object id of each particle, -1 = none
 
 private:
+    template <class Self, class Visitor>
+    static void visitColumns(Self& s, Visitor& visit) {
+        visit("particle.position", s.position);
+        visit("particle.previous", s.previous);
+        visit("particle.velocity", s.velocity);
+        visit("particle.material", s.material);
+        visit("particle.color", s.color);
+        visit("particle.userData", s.userData);
+        visit("particle.slot", s.slot);
+        visit("particle.object", s.object);
+        visit("particle.slotIndex", s.slotIndex_);
+        visit("particle.slotGeneration", s.slotGeneration_);
+        visit("particle.freeSlots", s.freeSlots_);
+    }
     template <class T>
     void permuteColumn(std::vector<T>& column, std::vector<T>& scratch, const std::vector<int>& order,
                        TaskSystem& tasks);
 
-    // Handle table: slot -> current index (or -1) and generation; freed slots are reused.
+    // Handle table: slot -> current index (or -1) and generation; freed slots are reused (in
+    // visitColumns too).
     std::vector<std::int32_t> slotIndex_;
     std::vector<std::uint32_t> slotGeneration_;
     std::vector<std::uint32_t> freeSlots_;

@@ -75,6 +75,55 @@ float SpringStore::maxStiffness() const {
     return m;
 }
 
+namespace {
+// Checks that every column (not the pair table, which forEachColumn visits too) has length n.
+struct ColumnLengths {
+    const void* table[2];
+    std::size_t n;
+    bool ok = true;
+    template <class T>
+    void operator()(const char*, const std::vector<T>& column) {
+        if (&column != table[0] && &column != table[1]) ok = ok && column.size() == n;
+    }
+    template <class T>
+    void operator()(const char*, const T&) {}
+};
+}  // namespace
+
+const char* SpringStore::inconsistency() const {
+    ColumnLengths lengths{{&keys_, &values_}, slotA.size()};
+    forEachColumn(lengths);
+    if (!lengths.ok) return "the spring columns differ in length";
+    for (SpringKind k : kind)
+        if (static_cast<std::uint8_t>(k) > static_cast<std::uint8_t>(SpringKind::plastic)) return "a spring has an unknown kind";
+    return tableConsistent() ? nullptr : "the viscoelastic spring table does not match the springs";
+}
+
+bool SpringStore::tableConsistent() const {
+    const std::size_t size = keys_.size();
+    if (values_.size() != size || 2 * tableCount_ > size) return false;
+    if (size != 0 && (size & (size - 1)) != 0) return false;
+    // Every entry names a viscoelastic spring of its own key, ...
+    std::size_t occupied = 0;
+    for (std::size_t at = 0; at < size; ++at) {
+        const std::int32_t k = values_[at];
+        if (k < -1 || k >= this->size()) return false;
+        if (k < 0) continue;
+        ++occupied;
+        if (kind[k] != SpringKind::viscoelastic || key(slotA[k], slotB[k]) != keys_[at]) return false;
+    }
+    if (occupied != tableCount_) return false;
+    // ... and a lookup finds every viscoelastic spring at its own index (so no key is there twice, and
+    // none hides behind a hole in its probe cluster). Lookups end: the table is at most half full.
+    std::size_t viscoelastic = 0;
+    for (int k = 0; k < this->size(); ++k) {
+        if (kind[k] != SpringKind::viscoelastic) continue;
+        ++viscoelastic;
+        if (findViscoelastic(slotA[k], slotB[k]) != k) return false;
+    }
+    return viscoelastic == tableCount_;
+}
+
 void SpringStore::tableGrow() {
     std::vector<std::uint64_t> oldKeys;
     std::vector<std::int32_t> oldValues;

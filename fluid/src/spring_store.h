@@ -37,7 +37,19 @@ public:
     /// Largest stiffness of any spring, for the substep planner [1/s^2].
     float maxStiffness() const;
 
-    // Columns.
+    /// Calls visit(name, value) on every column and on the pair table: all the store's state, for
+    /// World snapshots (a copy keeps the table's probe layout, so the restored store is identical).
+    template <class Visitor>
+    void forEachColumn(Visitor&& visit) { visitColumns(*this, visit); }
+    template <class Visitor>
+    void forEachColumn(Visitor&& visit) const { visitColumns(*this, visit); }
+    /// Why the store could not have come from add/remove, or nullptr when it could: columns of one
+    /// length, known kinds, and a pair table of power-of-two size at most half full whose entries name
+    /// viscoelastic springs of their own key, with every viscoelastic spring found at its index
+    /// (snapshot validation; endpoints are checked against the particles by the caller).
+    const char* inconsistency() const;
+
+    // Columns. Every column must be listed in forEachColumn (snapshot), in visitColumns below.
     std::vector<std::uint32_t> slotA, slotB;
     std::vector<float> rest;        ///< rest length L [m]
     std::vector<float> stiffness;   ///< k_spring [1/s^2]
@@ -47,6 +59,20 @@ public:
     std::vector<std::int32_t> object;
 
 private:
+    template <class Self, class Visitor>
+    static void visitColumns(Self& s, Visitor& visit) {
+        visit("spring.slotA", s.slotA);
+        visit("spring.slotB", s.slotB);
+        visit("spring.rest", s.rest);
+        visit("spring.stiffness", s.stiffness);
+        visit("spring.kind", s.kind);
+        visit("spring.plasticity", s.plasticity);
+        visit("spring.breakRatio", s.breakRatio);
+        visit("spring.object", s.object);
+        visit("spring.tableKeys", s.keys_);
+        visit("spring.tableValues", s.values_);
+        visit("spring.tableCount", s.tableCount_);
+    }
     static std::uint64_t key(std::uint32_t a, std::uint32_t b) {
         return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
     }
@@ -56,6 +82,7 @@ private:
     void tableErase(std::uint64_t k);
     void tableUpdate(std::uint64_t k, int index);
     void tableGrow();
+    bool tableConsistent() const;
     std::vector<std::uint64_t> keys_;
     std::vector<std::int32_t> values_;  // -1 = empty
     std::size_t tableCount_ = 0;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "fluid/task_system.h"
@@ -22,6 +23,13 @@
 #include "substep_planner.h"
 
 namespace fluid {
+
+// Snapshot: restoreSnapshot's staging buffers (world_snapshot.cpp), kept so that restoring again
+// allocates nothing once they are large enough.
+struct SnapshotStaging;
+struct SnapshotStagingDeleter {
+    void operator()(SnapshotStaging* staging) const;
+};
 
 struct World::Impl {
     WorldDef def;
@@ -65,6 +73,7 @@ struct World::Impl {
     std::vector<std::uint8_t> buried;     // solids pass: particles a collider asked to destroy
     int buriedCount = 0;
     std::vector<Vec2> fillSites;          // creation calls: lattice sites
+    std::unique_ptr<SnapshotStaging, SnapshotStagingDeleter> snapshotStaging;  // restoreSnapshot's
 
     /// Removes the marked particles and every spring that loses an end (all removals go here, so no
     /// spring can point at a recycled handle slot).

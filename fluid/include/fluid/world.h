@@ -23,6 +23,7 @@
 #include "fluid/object_def.h"
 #include "fluid/math.h"
 #include "fluid/profile.h"
+#include "fluid/snapshot.h"
 #include "fluid/solid_hooks.h"
 #include "fluid/status.h"
 #include "fluid/world_def.h"
@@ -189,6 +190,27 @@ public:
     /// Converts a global position to local coordinates and back [m].
     Vec2 toLocal(Vec2d global) const;
     Vec2d toGlobal(Vec2 local) const;
+
+    // ---- Snapshot (fluid/snapshot.h; world_snapshot.cpp) ----
+    /// Writes everything that influences future steps into out, reusing its buffer (once it has held a
+    /// state this large, saving allocates nothing): the particle columns with their handle table (so
+    /// ParticleIds resolve to the same particles after a restore), the springs with their pair table,
+    /// the objects, the nozzles, time, gravity (setGravity), origin and container box (shiftOrigin),
+    /// each material's stiffness of the last step, and the last substep's neighbour grid (nozzles read
+    /// it before the next substep rebuilds it). Not in it: the profile (the next step rewrites it), the
+    /// configuration that restore checks instead (see restoreSnapshot), the thread count or task system
+    /// (results do not depend on them), and the bodies of a coupled Box2D world: Box2D 2.4 has no
+    /// snapshot API, so a game rolling back with bodies must restore its b2World too, and the result is
+    /// then bit-exact only as far as Box2D's own replay is. Same library version and platform only.
+    void saveSnapshot(Snapshot& out) const;
+    /// Replaces this world's state with a snapshot's; stepping on then gives bit for bit what the saved
+    /// world gives. Fails with a message and changes nothing when the buffer is corrupt or inconsistent
+    /// (sizes, ids, handles, non-finite values) or when this world's configuration differs from the
+    /// saved world's: particle spacing, interaction radius, solver def, container enabled and friction,
+    /// the number of materials and every field of each (create the world with the same def and the
+    /// same materials in the same order; threads may differ). Keeps a staging copy of the state, so a
+    /// second restore allocates nothing.
+    Status restoreSnapshot(const Snapshot& in);
 
     /// The internal state; for the library's own modules.
     struct Impl;
