@@ -201,6 +201,16 @@ void NeighborGrid::gatherInBox(const Aabb& box, float margin, std::vector<int>& 
 
 bool NeighborGrid::consistent() const {
     const std::size_t n = order_.size();
+    if (n == 0) {
+        // Never built, or built over no particles: queries return at once and the next build() resets
+        // every field, so only the arrays must be empty (buckets and rows all zero).
+        if (!runs_.empty() || !sortedCellX_.empty() || !sortedCellY_.empty()) return false;
+        for (std::uint32_t b : bucketStart_)
+            if (b != 0) return false;
+        for (int r : rowStart_)
+            if (r != 0) return false;
+        return true;
+    }
     if (sortedCellX_.size() != n || sortedCellY_.size() != n) return false;
     for (int o : order_)
         if (o < 0 || static_cast<std::size_t>(o) >= n) return false;

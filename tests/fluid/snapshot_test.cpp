@@ -78,7 +78,7 @@ std::unique_ptr<World> makeEmpty(Scene scene, int threads) {
 std::unique_ptr<World> makeScene(Scene scene, int threads) {
     std::unique_ptr<World> w = makeEmpty(scene, threads);
     switch (scene) {
-        case Scene::viscousDamBreak: REQUIRE(w->fillBox(Aabb{{0, 0}, {0.6f, 1.2f}}, FillDef{})); break;
+        case Scene::viscousDamBreak: REQUIRE(w->fillBox(Aabb{{0, 0}, {0.5f, 1.0f}}, FillDef{})); break;
         case Scene::jellyInPool:
             REQUIRE(w->fillBox(Aabb{{0, 0}, {2.0f, 0.4f}}, FillDef{}));
             REQUIRE(w->createObjectBox(Aabb{{0.8f, 0.6f}, {1.2f, 0.9f}}, ObjectDef{}));
@@ -131,11 +131,15 @@ TEST_CASE("restore then step gives bit for bit the future of never having saved"
         stepFrames(*w, 20);
         CHECK(stateHash(*w) == a);
 
-        // A fresh world of the same def and materials, and one stepping on 2 threads.
+        // A fresh world of the same def and materials, and one stepping on 2 threads that gets the
+        // snapshot through bytes, as a replay file would carry it.
+        std::vector<std::uint8_t> file(snapshot.data(), snapshot.data() + snapshot.size());
+        Result<Snapshot> loaded = Snapshot::fromBytes(file.data(), file.size());
+        REQUIRE(loaded);
         for (int threads : {1, 2}) {
             INFO("fresh world, threads " << threads);
             auto fresh = makeEmpty(scene, threads);
-            REQUIRE(fresh->restoreSnapshot(snapshot));
+            REQUIRE(fresh->restoreSnapshot(threads == 1 ? snapshot : loaded.value));
             CHECK(stateHash(*fresh) == atSave);
             CHECK(fresh->origin().x == w->origin().x);
             CHECK(fresh->def().gravity.x == w->def().gravity.x);
@@ -147,16 +151,43 @@ TEST_CASE("restore then step gives bit for bit the future of never having saved"
             stepFrames(*fresh, 20);
             CHECK(stateHash(*fresh) == a);
         }
-
-        // Through bytes, as a replay file would carry it.
-        std::vector<std::uint8_t> file(snapshot.data(), snapshot.data() + snapshot.size());
-        Result<Snapshot> loaded = Snapshot::fromBytes(file.data(), file.size());
-        REQUIRE(loaded);
-        auto replay = makeEmpty(scene, 1);
-        REQUIRE(replay->restoreSnapshot(loaded.value));
-        stepFrames(*replay, 20);
-        CHECK(stateHash(*replay) == a);
     }
+}
+
+TEST_CASE("a world saved before its first step restores and runs the same future", "[fluid][snapshot]") {
+    auto w = makeScene(Scene::nozzleStream, 1);
+    Snapshot snapshot;
+    w->saveSnapshot(snapshot);
+    stepFrames(*w, 15);
+    const std::uint64_t a = stateHash(*w);
+    REQUIRE(w->particleCount() > 100);
+    auto fresh = makeEmpty(Scene::nozzleStream, 1);
+    REQUIRE(fresh->restoreSnapshot(snapshot));
+    CHECK(fresh->particleCount() == 0);
+    stepFrames(*fresh, 15);
+    CHECK(stateHash(*fresh) == a);
+}
+
+TEST_CASE("a world whose last grid held no particles restores and runs the same future", "[fluid][snapshot]") {
+    // The fluid drained away, a nozzle yet to start: the grid was built over zero particles.
+    auto w = makeScene(Scene::jellyInPool, 1);
+    stepFrames(*w, 3);
+    REQUIRE(w->destroyParticlesInBox(Aabb{{-10, -10}, {10, 10}}) > 100);
+    NozzleDef n;
+    n.position = Vec2{1.0f, 1.3f};
+    n.startTime = static_cast<float>(w->time()) + 0.1f;
+    REQUIRE(w->createNozzle(n));
+    stepFrames(*w, 2);
+    REQUIRE(w->particleCount() == 0);
+    Snapshot snapshot;
+    w->saveSnapshot(snapshot);
+    stepFrames(*w, 20);
+    REQUIRE(w->particleCount() > 50);
+    const std::uint64_t a = stateHash(*w);
+    auto fresh = makeEmpty(Scene::jellyInPool, 1);
+    REQUIRE(fresh->restoreSnapshot(snapshot));
+    stepFrames(*fresh, 20);
+    CHECK(stateHash(*fresh) == a);
 }
 
 TEST_CASE("a world saved at 2 threads restores the same future at 1", "[fluid][snapshot][threads]") {

@@ -2,7 +2,9 @@
 // (keep it in memory, restore, re-simulate) and replays (write it to a file, read it back).
 //
 // What is in it: everything that influences future steps (World::saveSnapshot lists it). Restoring and
-// stepping gives bit for bit the state that never saving would have given.
+// stepping gives bit for bit the state that never saving would have given. Not in it: the step
+// profile, and the bodies of a coupled Box2D world (Box2D 2.4 has no snapshot API: a game rolling
+// back with bodies restores its b2World as well, and is then as exact as Box2D's own replay).
 //
 // Format: a 32-byte header (magic "FLUIDSNP", format version, byte-order mark, total size), then the
 // state's sections in a fixed order, each array as its element count, element size and raw bytes in
