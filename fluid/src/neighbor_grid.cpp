@@ -215,18 +215,21 @@ bool NeighborGrid::consistent() const {
     for (int o : order_)
         if (o < 0 || static_cast<std::size_t>(o) >= n) return false;
     // build() never makes a table over 2^33 keys (4N for N < 2^31); 2^32 keeps iy * width_ in range.
-    if (tableSize_ == 0 || tableSize_ > (std::uint64_t(1) << 32) || (tableSize_ & (tableSize_ - 1)) != 0) return false;
-    if (bucketStart_.size() != tableSize_ + 1 || bucketStart_[0] != 0 || bucketStart_.back() != n) return false;
+    if (tableSize_ == 0 || tableSize_ > (std::uint64_t(1) << 32) || (tableSize_ & (tableSize_ - 1)) != 0)
+        return false;
+    if (bucketStart_.size() != tableSize_ + 1 || bucketStart_[0] != 0 || bucketStart_.back() != n)
+        return false;
     for (std::size_t k = 0; k + 1 < bucketStart_.size(); ++k)
         if (bucketStart_[k + 1] < bucketStart_[k]) return false;
     constexpr std::int32_t kMaxCell = 1073741823;  // cellCoordinate's clamp
-    if (width_ < 1 || static_cast<std::uint64_t>(width_) > tableSize_ || rows_ < 1 || rows_ > std::int64_t(kMaxCell) + 1)
-        return false;
+    if (width_ < 1 || static_cast<std::uint64_t>(width_) > tableSize_) return false;
+    if (rows_ < 1 || rows_ > std::int64_t(kMaxCell) + 1) return false;
     if (maxCellX_ < 0 || maxCellX_ > kMaxCell || maxCellY_ < 0 || maxCellY_ > kMaxCell) return false;
-    if (!std::isfinite(lowX_) || !std::isfinite(lowY_) || !std::isfinite(inverseCell_) || !(inverseCell_ > 0.0f))
-        return false;
+    if (!std::isfinite(lowX_) || !std::isfinite(lowY_)) return false;
+    if (!std::isfinite(inverseCell_) || !(inverseCell_ > 0.0f)) return false;
     for (std::size_t j = 0; j < n; ++j)
-        if (sortedCellX_[j] < 0 || sortedCellX_[j] > maxCellX_ || sortedCellY_[j] < 0 || sortedCellY_[j] > maxCellY_)
+        if (sortedCellX_[j] < 0 || sortedCellX_[j] > maxCellX_ || sortedCellY_[j] < 0 ||
+            sortedCellY_[j] > maxCellY_)
             return false;
     for (const CellRun& r : runs_) {
         if (r.begin < 0 || r.begin > r.end || static_cast<std::size_t>(r.end) > n) return false;
@@ -234,8 +237,8 @@ bool NeighborGrid::consistent() const {
         if (exact_ && r.cellY >= rows_) return false;
     }
     const std::size_t rows = exact_ ? static_cast<std::size_t>(rows_) : 1;
-    if (rowStart_.size() != rows + 1 || rowStart_[0] != 0 || static_cast<std::size_t>(rowStart_.back()) != runs_.size())
-        return false;
+    if (rowStart_.size() != rows + 1 || rowStart_[0] != 0) return false;
+    if (static_cast<std::size_t>(rowStart_.back()) != runs_.size()) return false;
     for (std::size_t y = 0; y < rows; ++y)
         if (rowStart_[y + 1] < rowStart_[y]) return false;
     return true;

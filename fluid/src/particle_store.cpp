@@ -134,7 +134,8 @@ const char* ParticleStore::inconsistency() const {
     forEachColumn(lengths);
     if (!lengths.ok) return "the particle columns differ in length";
     const std::size_t slots = slotIndex_.size();
-    if (slotGeneration_.size() != slots) return "the handle table's index and generation columns differ in length";
+    if (slotGeneration_.size() != slots)
+        return "the handle table's index and generation columns differ in length";
     if (n > slots) return "there are more particles than handle slots";
     for (std::size_t i = 0; i < n; ++i)
         if (slot[i] >= slots || slotIndex_[slot[i]] != static_cast<std::int32_t>(i))
@@ -142,13 +143,16 @@ const char* ParticleStore::inconsistency() const {
     // Each particle's slot maps to it, so n slots are taken; all the others must be free, once each.
     std::size_t taken = 0;
     for (std::int32_t index : slotIndex_) {
-        if (index < -1 || index >= static_cast<std::int32_t>(n)) return "the handle table holds an index out of range";
+        if (index < -1 || index >= static_cast<std::int32_t>(n))
+            return "the handle table holds an index out of range";
         taken += index >= 0;
     }
-    if (taken != n || freeSlots_.size() != slots - n) return "the free-slot list does not match the handle table";
+    if (taken != n || freeSlots_.size() != slots - n)
+        return "the free-slot list does not match the handle table";
     std::vector<std::uint8_t> listed(slots, 0);
     for (std::uint32_t s : freeSlots_) {
-        if (s >= slots || slotIndex_[s] != -1 || listed[s]) return "the free-slot list names a taken or repeated slot";
+        if (s >= slots || slotIndex_[s] != -1 || listed[s])
+            return "the free-slot list names a taken or repeated slot";
         listed[s] = 1;
     }
     return nullptr;

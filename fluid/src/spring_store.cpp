@@ -95,7 +95,8 @@ const char* SpringStore::inconsistency() const {
     forEachColumn(lengths);
     if (!lengths.ok) return "the spring columns differ in length";
     for (SpringKind k : kind)
-        if (static_cast<std::uint8_t>(k) > static_cast<std::uint8_t>(SpringKind::plastic)) return "a spring has an unknown kind";
+        if (static_cast<std::uint8_t>(k) > static_cast<std::uint8_t>(SpringKind::plastic))
+            return "a spring has an unknown kind";
     return tableConsistent() ? nullptr : "the viscoelastic spring table does not match the springs";
 }
 

@@ -24,8 +24,8 @@
 
 namespace fluid {
 
-// Snapshot: restoreSnapshot's staging buffers (world_snapshot.cpp), kept so that restoring again
-// allocates nothing once they are large enough.
+// Snapshot: restoreSnapshot's staging buffers (world_snapshot.cpp), kept for the next restore so that
+// rollback does not reallocate a whole state every time.
 struct SnapshotStaging;
 struct SnapshotStagingDeleter {
     void operator()(SnapshotStaging* staging) const;

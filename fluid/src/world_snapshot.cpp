@@ -30,11 +30,12 @@ static_assert(sizeof(SolverDef) == 28, "SolverDef changed: list the new field in
 static_assert(sizeof(NozzleDef) == 36 && sizeof(Nozzle) == 72,
               "NozzleDef or Nozzle changed: list the new field in nozzleFields (world_snapshot.cpp), then "
               "update this size");
-static_assert(sizeof(World::Impl) == 2016, "World::Impl changed: if the new member influences later steps, add "
-                                          "it to transferState and SnapshotStaging (world_snapshot.cpp); then "
-                                          "update this size");
-static_assert(sizeof(World::Impl::ObjectRecord) == 56, "ObjectRecord changed: list the new field in "
-                                                       "transferState (world_snapshot.cpp), then update this size");
+static_assert(sizeof(World::Impl) == 2016,
+              "World::Impl changed: if the new member influences later steps, add it to transferState and "
+              "SnapshotStaging (world_snapshot.cpp); then update this size");
+static_assert(sizeof(World::Impl::ObjectRecord) == 56,
+              "ObjectRecord changed: list the new field in transferState (world_snapshot.cpp), then update "
+              "this size");
 #endif
 
 struct SnapshotStaging {
@@ -134,8 +135,8 @@ public:
         std::uint32_t elementSize = 0;
         if (!raw(&count, sizeof count, name) || !raw(&elementSize, sizeof elementSize, name)) return;
         if (elementSize != sizeof(T))
-            return fail(std::string(name) + ": element size " + std::to_string(elementSize) + ", this build's is " +
-                        std::to_string(sizeof(T)) + " (snapshot from another build?)");
+            return fail(std::string(name) + ": element size " + std::to_string(elementSize) +
+                        ", this build's is " + std::to_string(sizeof(T)) + " (snapshot from another build?)");
         if (count > left() / sizeof(T))
             return fail(std::string(name) + ": " + std::to_string(count) + " elements do not fit in the " +
                         std::to_string(left()) + " bytes left");
@@ -156,7 +157,8 @@ public:
     void count(const char* name, V& list) {
         std::uint64_t n = 0;
         if (!raw(&n, sizeof n, name)) return;
-        if (n > left()) return fail(std::string(name) + ": count " + std::to_string(n) + " exceeds the buffer");
+        if (n > left())
+            return fail(std::string(name) + ": count " + std::to_string(n) + " exceeds the buffer");
         list.resize(static_cast<std::size_t>(n));
     }
     void beginMaterial(int) {}
@@ -309,16 +311,18 @@ Status checkHeader(const std::uint8_t* bytes, std::size_t size, const char* call
     if (!bytes) return Status::error(c + ": bytes is null with size " + std::to_string(size));
     if (size < Snapshot::kHeaderSize)
         return Status::error(c + ": " + std::to_string(size) + " bytes are shorter than the snapshot header");
-    if (std::memcmp(bytes, kMagic, sizeof kMagic) != 0) return Status::error(c + ": not a fluid snapshot (bad magic)");
+    if (std::memcmp(bytes, kMagic, sizeof kMagic) != 0)
+        return Status::error(c + ": not a fluid snapshot (bad magic)");
     std::uint32_t version = 0, mark = 0;
     std::uint64_t total = 0;
     std::memcpy(&version, bytes + 8, 4);
     std::memcpy(&mark, bytes + 12, 4);
     std::memcpy(&total, bytes + 16, 8);
-    if (mark != kByteOrderMark) return Status::error(c + ": the snapshot was written with another byte order");
+    if (mark != kByteOrderMark)
+        return Status::error(c + ": the snapshot was written with another byte order");
     if (version != Snapshot::kFormatVersion)
-        return Status::error(c + ": snapshot format version " + std::to_string(version) + ", this library reads " +
-                             std::to_string(Snapshot::kFormatVersion));
+        return Status::error(c + ": snapshot format version " + std::to_string(version) +
+                             ", this library reads " + std::to_string(Snapshot::kFormatVersion));
     if (total != size)
         return Status::error(c + ": the header says " + std::to_string(total) + " bytes but there are " +
                              std::to_string(size) + " (truncated?)");
@@ -368,11 +372,13 @@ Status validateState(const SnapshotStaging& s, const World::Impl& w) {
             p.indexOfSlot(sp.slotB[k]) < 0)
             return error(which + " joins a particle that does not exist");
         const Plasticity& pl = sp.plasticity[k];
-        if (!finite(sp.rest[k]) || !finite(sp.stiffness[k]) || !finite(sp.breakRatio[k]) || !finite(pl.yieldStretch) ||
-            !finite(pl.rateStretch) || !finite(pl.yieldCompression) || !finite(pl.rateCompression))
+        if (!finite(sp.rest[k]) || !finite(sp.stiffness[k]) || !finite(sp.breakRatio[k]) ||
+            !finite(pl.yieldStretch) || !finite(pl.rateStretch) || !finite(pl.yieldCompression) ||
+            !finite(pl.rateCompression))
             return error(which + " has a non-finite parameter");
         if (sp.object[k] < -1 || sp.object[k] >= static_cast<std::int64_t>(objects))
-            return error(which + " belongs to object " + std::to_string(sp.object[k]) + ", which does not exist");
+            return error(which + " belongs to object " + std::to_string(sp.object[k]) +
+                         ", which does not exist");
     }
 
     for (std::size_t o = 0; o < objects; ++o) {
@@ -380,8 +386,8 @@ Status validateState(const SnapshotStaging& s, const World::Impl& w) {
         if (static_cast<std::uint8_t>(r.kind) > static_cast<std::uint8_t>(ObjectKind::plastic))
             return error("object " + std::to_string(o) + " has an unknown kind");
         if (r.ids.size() != r.rest.size())
-            return error("object " + std::to_string(o) + " has " + std::to_string(r.ids.size()) + " ids but " +
-                         std::to_string(r.rest.size()) + " rest positions");
+            return error("object " + std::to_string(o) + " has " + std::to_string(r.ids.size()) +
+                         " ids but " + std::to_string(r.rest.size()) + " rest positions");
         for (const Vec2& x : r.rest)
             if (!isFinite(x)) return error("object " + std::to_string(o) + " has a non-finite rest position");
     }

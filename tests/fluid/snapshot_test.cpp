@@ -115,7 +115,8 @@ void stepFrames(World& w, int frames) {
 }  // namespace
 
 TEST_CASE("restore then step gives bit for bit the future of never having saved", "[fluid][snapshot]") {
-    for (Scene scene : {Scene::viscousDamBreak, Scene::jellyInPool, Scene::nozzleStream, Scene::gooAndDough}) {
+    for (Scene scene :
+         {Scene::viscousDamBreak, Scene::jellyInPool, Scene::nozzleStream, Scene::gooAndDough}) {
         INFO("scene " << static_cast<int>(scene));
         auto w = makeScene(scene, 1);
         stepFrames(*w, 10);
@@ -168,7 +169,8 @@ TEST_CASE("a world saved before its first step restores and runs the same future
     CHECK(stateHash(*fresh) == a);
 }
 
-TEST_CASE("a world whose last grid held no particles restores and runs the same future", "[fluid][snapshot]") {
+TEST_CASE("a world whose last grid held no particles restores and runs the same future",
+          "[fluid][snapshot]") {
     // The fluid drained away, a nozzle yet to start: the grid was built over zero particles.
     auto w = makeScene(Scene::jellyInPool, 1);
     stepFrames(*w, 3);
@@ -386,7 +388,8 @@ TEST_CASE("truncated snapshots are refused cleanly at every length", "[fluid][sn
     CHECK(stateHash(*target) == before);
 }
 
-TEST_CASE("byte-flipped snapshots are refused or restore finite state, never crash", "[fluid][snapshot][validation]") {
+TEST_CASE("byte-flipped snapshots are refused or restore finite state, never crash",
+          "[fluid][snapshot][validation]") {
     auto source = smallWorld();
     Snapshot snapshot;
     source->saveSnapshot(snapshot);
@@ -396,7 +399,8 @@ TEST_CASE("byte-flipped snapshots are refused or restore finite state, never cra
     auto target = smallWorld();
     for (int trial = 0; trial < 3000; ++trial) {
         std::vector<std::uint8_t> flipped = bytes;
-        // Half the trials flip a bit in the header and the first sections (lengths, config), the rest anywhere.
+        // Half the trials flip a bit in the header and the first sections (lengths, config), the rest
+        // anywhere; every seventh also overwrites a byte nearby.
         const std::size_t span = trial % 2 == 0 ? std::min<std::size_t>(flipped.size(), 512) : flipped.size();
         const std::size_t at = random() % span;
         flipped[at] ^= static_cast<std::uint8_t>(1u << (random() % 8));

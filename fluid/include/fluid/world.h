@@ -208,8 +208,8 @@ public:
     /// (sizes, ids, handles, non-finite values) or when this world's configuration differs from the
     /// saved world's: particle spacing, interaction radius, solver def, container enabled and friction,
     /// the number of materials and every field of each (create the world with the same def and the
-    /// same materials in the same order; threads may differ). Keeps a staging copy of the state, so a
-    /// second restore allocates nothing.
+    /// same materials in the same order; threads may differ). It validates a staging copy of the state
+    /// first; the world keeps that copy's buffers for the next restore (memory: one more state).
     Status restoreSnapshot(const Snapshot& in);
 
     /// The internal state; for the library's own modules.
