@@ -2,6 +2,7 @@
 #include "particle_store.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "passes/parallel_loops.h"
@@ -155,6 +156,64 @@ int ParticleStore::indexOf(ParticleId id) const {
 ParticleId ParticleStore::idAt(int index) const {
     const std::uint32_t s = slot[static_cast<std::size_t>(index)];
     return ParticleId{s, slotGeneration_[s]};
+}
+
+namespace {
+// Checks that every column but the handle table (visited by forEachColumn too) has length n.
+// Every column but the handle table and the optional ones is n long.
+struct ColumnLengths {
+    const void* exempt[6];
+    std::size_t n;
+    bool ok = true;
+    template <class T>
+    void operator()(const char*, const std::vector<T>& column) {
+        const void* c = &column;
+        for (const void* e : exempt)
+            if (c == e) return;
+        ok = ok && column.size() == n;
+    }
+    template <class T>
+    void operator()(const char*, const T&) {}  // flags and counters
+};
+}  // namespace
+
+const char* ParticleStore::inconsistency() const {
+    const std::size_t n = position.size();
+    ColumnLengths lengths{{&slotIndex_, &slotGeneration_, &freeSlots_, &deathTime, &birth, &stepStart}, n};
+    forEachColumn(lengths);
+    if (!lengths.ok) return "the particle columns differ in length";
+    if (deathTime.size() != (hasDeathTime_ ? n : 0) || birth.size() != (hasBirth_ ? n : 0) ||
+        stepStart.size() != (hasStepStart_ ? n : 0))
+        return "an optional particle column does not match its flag";
+    for (double t : deathTime)
+        if (std::isnan(t)) return "a particle's death time is not a number";
+    for (std::uint64_t b : birth)
+        if (b >= nextBirth_) return "a particle's birth number is not below the next one";
+    for (const Vec2& x : stepStart)
+        if (!isFinite(x)) return "a particle's step-start position is not finite";
+    const std::size_t slots = slotIndex_.size();
+    if (slotGeneration_.size() != slots)
+        return "the handle table's index and generation columns differ in length";
+    if (n > slots) return "there are more particles than handle slots";
+    for (std::size_t i = 0; i < n; ++i)
+        if (slot[i] >= slots || slotIndex_[slot[i]] != static_cast<std::int32_t>(i))
+            return "a particle's handle slot does not map back to it";
+    // Each particle's slot maps to it, so n slots are taken; all the others must be free, once each.
+    std::size_t taken = 0;
+    for (std::int32_t index : slotIndex_) {
+        if (index < -1 || index >= static_cast<std::int32_t>(n))
+            return "the handle table holds an index out of range";
+        taken += index >= 0;
+    }
+    if (taken != n || freeSlots_.size() != slots - n)
+        return "the free-slot list does not match the handle table";
+    std::vector<std::uint8_t> listed(slots, 0);
+    for (std::uint32_t s : freeSlots_) {
+        if (s >= slots || slotIndex_[s] != -1 || listed[s])
+            return "the free-slot list names a taken or repeated slot";
+        listed[s] = 1;
+    }
+    return nullptr;
 }
 
 }  // namespace fluid

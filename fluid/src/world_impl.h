@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "fluid/task_system.h"
@@ -23,6 +24,13 @@
 #include "substep_planner.h"
 
 namespace fluid {
+
+// Snapshot: restoreSnapshot's staging buffers (world_snapshot.cpp), kept for the next restore so that
+// rollback does not reallocate a whole state every time.
+struct SnapshotStaging;
+struct SnapshotStagingDeleter {
+    void operator()(SnapshotStaging* staging) const;
+};
 
 struct World::Impl {
     WorldDef def;
@@ -83,6 +91,7 @@ struct World::Impl {
     std::vector<std::uint8_t> sourceRemoval;  // lifetimes, sinks, the particle limit: particles to drop
     std::vector<std::uint64_t> birthScratch;  // the particle limit: oldest births
     std::vector<int> colorCandidates;         // colour mixing: a cell's neighbour candidates
+    std::unique_ptr<SnapshotStaging, SnapshotStagingDeleter> snapshotStaging;  // restoreSnapshot's
 
     /// Removes the marked particles and every spring that loses an end (all removals go here, so no
     /// spring can point at a recycled handle slot, and every removal is reported as an event).
