@@ -4,6 +4,8 @@ add_library(coupling
   src/coupled_world.cpp
   src/fixture_contact.cpp
   src/body_impulses.cpp
+  src/body_forces.cpp
+  src/contact_log.cpp
 )
 add_library(fluid::coupling ALIAS coupling)
 add_library(b2fluid::coupling ALIAS coupling)

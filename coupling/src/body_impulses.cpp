@@ -11,7 +11,7 @@ namespace coupling {
 int BodyImpulses::slotOf(b2Body* body) {
     for (std::size_t k = 0; k < entries_.size(); ++k)
         if (entries_[k].body == body) return static_cast<int>(k);
-    entries_.push_back(Entry{body, b2Vec2(0.0f, 0.0f), 0.0f, 0.0f, b2Vec2(0.0f, 0.0f), 0.0f});
+    entries_.push_back(Entry{body, b2Vec2(0.0f, 0.0f), 0.0f, 0.0f, b2Vec2(0.0f, 0.0f), 0.0f, 0});
     return static_cast<int>(entries_.size() - 1);
 }
 
@@ -20,6 +20,7 @@ void BodyImpulses::add(int slot, const b2Vec2& impulse, const b2Vec2& worldPoint
     e.linear += impulse;
     e.angular += b2Cross(worldPoint - e.body->GetWorldCenter(), impulse);
     e.energyGiven += energyGiven;
+    ++e.contacts;
 }
 
 b2Vec2 BodyImpulses::velocityAt(int slot, const b2Vec2& worldPoint) const {
@@ -38,7 +39,7 @@ void BodyImpulses::addPressure(int slot, const b2Vec2& impulse, const b2Vec2& wo
     e.pressureAngular += b2Cross(worldPoint - e.body->GetWorldCenter(), impulse);
 }
 
-void BodyImpulses::apply(CouplingStats& stats) {
+void BodyImpulses::apply(CouplingStats& stats, BodyForceLog& forces) {
     for (Entry& e : entries_) {
         b2Body* b = e.body;
         const float mass = b->GetMass();
@@ -61,6 +62,7 @@ void BodyImpulses::apply(CouplingStats& stats) {
         }
         b->ApplyLinearImpulseToCenter(s * e.linear, true);
         b->ApplyAngularImpulse(s * e.angular, true);
+        forces.add(b, e.pressureLinear + s * e.linear, e.pressureAngular + s * e.angular, e.contacts);
         ++stats.bodiesTouched;
     }
 }

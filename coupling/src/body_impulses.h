@@ -6,6 +6,8 @@
 
 #include <box2d/box2d.h>
 
+#include "body_forces.h"
+
 namespace coupling {
 
 struct CouplingStats;
@@ -17,7 +19,7 @@ public:
     /// Slot of a body for this substep (added on first use).
     int slotOf(b2Body* body);
     /// Adds a collision impulse [N s] at a world point, and the kinetic energy [J] the particle lost
-    /// in giving it (energy-limited in apply()).
+    /// in giving it (energy-limited in apply()); counts one particle contact.
     void add(int slot, const b2Vec2& impulse, const b2Vec2& worldPoint, float energyGiven);
     /// The body's velocity at a world point with this substep's collision impulses so far included
     /// [m/s], so that each further particle meets the body as the earlier ones left it (many light
@@ -28,8 +30,9 @@ public:
     void addPressure(int slot, const b2Vec2& impulse, const b2Vec2& worldPoint);
     /// Applies every body's sum once (waking it). If a body would gain more kinetic energy than the
     /// fluid lost in its contacts (a light body among many particles), its impulse is scaled down so
-    /// that it gains exactly that much: the fluid cannot shoot a body out.
-    void apply(CouplingStats& stats);
+    /// that it gains exactly that much: the fluid cannot shoot a body out. What each body received is
+    /// added to forces.
+    void apply(CouplingStats& stats, BodyForceLog& forces);
 
 private:
     struct Entry {
@@ -39,6 +42,7 @@ private:
         float energyGiven;
         b2Vec2 pressureLinear;
         float pressureAngular;
+        int contacts;
     };
     std::vector<Entry> entries_;
 };

@@ -23,8 +23,10 @@
 #include <utility>
 #include <vector>
 
+#include "body_forces.h"
 #include "body_impulses.h"
 #include "collision_filter.h"
+#include "contact_log.h"
 #include "fixture_contact.h"
 
 namespace coupling {
@@ -59,11 +61,25 @@ float surfaceSpeed(const b2Body* body, const b2Fixture* f) {
     return body->GetLinearVelocity().Length() + std::fabs(body->GetAngularVelocity()) * reach;
 }
 
+// Colour of a contact in debugDraw (0xAARRGGBB).
+constexpr std::uint32_t kContactColor = 0xffff4040u;
+
 }  // namespace
+
+// What every fluid world's hooks share: the bodies' impulses of the substep (several fluid worlds
+// push the same bodies), and the step's records.
+struct CoupledWorld::Shared {
+    BodyImpulses impulses;
+    BodyForceLog forces;
+    ContactLog contacts;
+    bool recordAll = false;  // setRecordContacts
+    bool lockstep = false;   // several fluid worlds: CoupledWorld::stepLockstep applies and steps
+};
 
 class CoupledWorld::Hooks final : public fluid::SolidHooks {
 public:
-    explicit Hooks(CoupledWorld& owner) : owner_(owner) {}
+    Hooks(CoupledWorld& owner, Shared& shared, fluid::World& fluid, int index)
+        : owner_(owner), shared_(shared), fluid_(fluid), index_(index) {}
 
     bool hasSolidsNear(const fluid::Aabb& fluidBounds) override {
         // A body may reach the fluid within the frame: grow the fluid's reach by what a body covers
@@ -97,7 +113,6 @@ public:
         const fluid::Vec2* x = access.positions();
         const fluid::MaterialId* material = access.materials();
         candidates_.clear();
-        impulses_.clear();
         for (b2Body* body = owner_.world_->GetBodyList(); body; body = body->GetNext()) {
             const b2Transform now = body->GetTransform();
             const b2Transform next = predictedTransform(body, dt);
@@ -120,7 +135,7 @@ public:
                     cand.now = now;
                     cand.next = next;
                     cand.box = box;
-                    cand.slot = body->GetType() == b2_dynamicBody ? impulses_.slotOf(body) : -1;
+                    cand.slot = body->GetType() == b2_dynamicBody ? shared_.impulses.slotOf(body) : -1;
                     candidates_.push_back(std::move(cand));
                 }
             }
@@ -157,12 +172,16 @@ public:
         fluid::Vec2* x = access.positions();
         const fluid::Vec2* x0 = access.previous();
         const fluid::MaterialId* material = access.materials();
+        // Contacts are recorded only when this world's materials ask (or the debug drawing does).
+        bool record = shared_.recordAll;
+        for (int m = 0; m < fluid_.materialCount() && !record; ++m)
+            record = fluid_.material(static_cast<fluid::MaterialId>(m)).reportContacts;
         // The pressure the relaxation applied through each body's surface, equal and opposite.
         for (const fluid::BoundarySample& sample : access.boundarySamples()) {
             if (sample.solid < 0) continue;
             const Candidate& cand = candidates_[static_cast<std::size_t>(sample.solid)];
             if (cand.slot < 0) continue;
-            impulses_.addPressure(cand.slot, -toBox2d(sample.impulse), toBox2d(x[sample.particle]));
+            shared_.impulses.addPressure(cand.slot, -toBox2d(sample.impulse), toBox2d(x[sample.particle]));
         }
         for (const Candidate& cand : candidates_) {
             b2Body* body = cand.body;
@@ -219,12 +238,15 @@ public:
                     x[i] = toFluid(worldOld + out);
                     access.previous()[i] = toFluid(world0 + out);
                     ++owner_.stats_.pushedOut;
+                    if (record && (m.reportContacts || shared_.recordAll))
+                        shared_.contacts.record(fluid_.idAt(i), index_, f, body, b2Mul(next, contact.center) - r * n,
+                                                n, m.reportContacts);
                     continue;
                 }
                 // Velocities relative to the surface at the contact (moving, rotating bodies).
                 const b2Vec2 vOld = (1.0f / dt) * (worldOld - world0);
                 b2Vec2 vNew = (1.0f / dt) * (worldNew - world0);
-                const b2Vec2 vSurface = dynamic ? impulses_.velocityAt(cand.slot, worldNew) : surfaceVelocityAt(cand, worldNew);
+                const b2Vec2 vSurface = dynamic ? shared_.impulses.velocityAt(cand.slot, worldNew) : surfaceVelocityAt(cand, worldNew);
                 if (contact.kind == ParticleContact::kSurface) {
                     b2Vec2 rel = vNew - vSurface;
                     const float vn = b2Dot(rel, n);
@@ -242,22 +264,28 @@ public:
                 worldNew = world0 + dt * vNew;
                 x[i] = toFluid(worldNew);
                 ++owner_.stats_.contacts;
+                if (record && (m.reportContacts || shared_.recordAll) && contact.kind != ParticleContact::kNone)
+                    shared_.contacts.record(fluid_.idAt(i), index_, f, body, b2Mul(next, contact.center) - r * n, n,
+                                            m.reportContacts);
                 if (!dynamic) continue;
                 const float mass = access.mass(material[i]);
                 const float given = 0.5f * mass * (vOld.LengthSquared() - vNew.LengthSquared());
-                impulses_.add(cand.slot, -mass * (vNew - vOld), worldNew, given);
-                (void)body;
+                shared_.impulses.add(cand.slot, -mass * (vNew - vOld), worldNew, given);
             }
         }
     }
 
     void advance(fluid::SubstepAccess&, float dt) override {
-        impulses_.apply(owner_.stats_);
-        impulses_.clear();
-        owner_.world_->Step(dt, owner_.def_.velocityIterations, owner_.def_.positionIterations);
+        if (shared_.lockstep) return;  // stepLockstep steps the bodies once every fluid world is done
+        owner_.advanceBodies(dt);
     }
 
     void finishStep(fluid::SubstepAccess& access) override {
+        if (shared_.lockstep) return;  // stepLockstep cleans up after its last b2World::Step
+        pushOutOverlaps(access);
+    }
+
+    void pushOutOverlaps(fluid::SubstepAccess& access) {
         // Bodies have moved by Box2D's own integration, slightly off the predicted poses: move any
         // particle still overlapping a solid shape out to its surface (position and previous position
         // alike, so no velocity changes).
@@ -313,15 +341,33 @@ private:
     }
 
     CoupledWorld& owner_;
+    Shared& shared_;
+    fluid::World& fluid_;
+    int index_;                 // of fluid_ in the CoupledWorld
     float fastest_ = 0.0f;
-    FixtureGeometry geometry_;  // finishStep's scratch
+    FixtureGeometry geometry_;  // pushOutOverlaps' scratch
     std::vector<Candidate> candidates_;
-    BodyImpulses impulses_;
     std::vector<int> near_;
 };
 
+struct CoupledWorld::State {
+    struct Fluid {
+        std::unique_ptr<fluid::World> world;
+        std::unique_ptr<Hooks> hooks;
+        bool paused = false;
+    };
+    std::vector<Fluid> fluids;
+    Shared shared;
+    float lastDt = 0.0f;  // of the last step [s]
+};
+
 CoupledWorld::CoupledWorld(b2World* world, std::unique_ptr<fluid::World> fluid, const CouplingDef& def)
-    : world_(world), fluid_(std::move(fluid)), def_(def), hooks_(std::make_unique<Hooks>(*this)) {}
+    : world_(world), def_(def), state_(std::make_unique<State>()) {
+    State::Fluid f;
+    f.hooks = std::make_unique<Hooks>(*this, state_->shared, *fluid, 0);
+    f.world = std::move(fluid);
+    state_->fluids.push_back(std::move(f));
+}
 
 CoupledWorld::~CoupledWorld() = default;
 
@@ -347,22 +393,159 @@ fluid::Result<std::unique_ptr<CoupledWorld>> CoupledWorld::create(b2World* world
     return r;
 }
 
+fluid::Result<int> CoupledWorld::addFluidWorld(const fluid::WorldDef& def) {
+    fluid::Result<int> r;
+    fluid::WorldDef d = def;
+    d.gravity = toFluid(world_->GetGravity());
+    auto created = fluid::World::create(d);
+    if (!created) {
+        r.status = created.status;
+        return r;
+    }
+    const int index = fluidWorldCount();
+    State::Fluid f;
+    f.hooks = std::make_unique<Hooks>(*this, state_->shared, *created.value, index);
+    f.world = std::move(created.value);
+    state_->fluids.push_back(std::move(f));
+    r.value = index;
+    return r;
+}
+
+int CoupledWorld::fluidWorldCount() const { return static_cast<int>(state_->fluids.size()); }
+
+fluid::World& CoupledWorld::fluid(int index) {
+    if (index < 0 || index >= fluidWorldCount()) index = 0;
+    return *state_->fluids[static_cast<std::size_t>(index)].world;
+}
+
+const fluid::World& CoupledWorld::fluid(int index) const {
+    if (index < 0 || index >= fluidWorldCount()) index = 0;
+    return *state_->fluids[static_cast<std::size_t>(index)].world;
+}
+
+fluid::Status CoupledWorld::setPaused(int index, bool paused) {
+    if (index < 0 || index >= fluidWorldCount())
+        return fluid::Status::error("setPaused: no fluid world " + std::to_string(index) + " (there are " +
+                                    std::to_string(fluidWorldCount()) + ")");
+    state_->fluids[static_cast<std::size_t>(index)].paused = paused;
+    return fluid::Status::ok();
+}
+
+bool CoupledWorld::paused(int index) const {
+    if (index < 0 || index >= fluidWorldCount()) return false;
+    return state_->fluids[static_cast<std::size_t>(index)].paused;
+}
+
+void CoupledWorld::advanceBodies(float dt) {
+    Shared& shared = state_->shared;
+    shared.impulses.apply(stats_, shared.forces);
+    shared.impulses.clear();
+    world_->Step(dt, def_.velocityIterations, def_.positionIterations);
+}
+
 fluid::Status CoupledWorld::step(float dt) {
+    if (!std::isfinite(dt) || dt <= 0.0f)
+        return fluid::Status::error("CoupledWorld::step: dt must be finite and > 0 (got " + std::to_string(dt) + ")");
+    State& st = *state_;
     stats_ = CouplingStats{};
-    fluid::Status s = fluid_->setGravity(toFluid(world_->GetGravity()));
-    if (!s) return s;
-    return fluid_->step(dt, hooks_.get());
+    st.shared.impulses.clear();
+    st.shared.forces.clear();
+    st.shared.contacts.beginStep();
+    st.lastDt = dt;
+    int running = 0;
+    State::Fluid* only = nullptr;
+    for (State::Fluid& f : st.fluids) {
+        if (f.paused) continue;
+        ++running;
+        only = &f;
+    }
+    fluid::Status s = fluid::Status::ok();
+    if (running == 0) {
+        world_->Step(dt, def_.velocityIterations, def_.positionIterations);
+    } else if (running == 1) {
+        s = only->world->setGravity(toFluid(world_->GetGravity()));
+        if (s) s = only->world->step(dt, only->hooks.get());
+    } else {
+        s = stepLockstep(dt);
+    }
+    st.shared.contacts.finishStep();
+    return s;
+}
+
+fluid::Status CoupledWorld::stepLockstep(float dt) {
+    State& st = *state_;
+    const fluid::Vec2 gravity = toFluid(world_->GetGravity());
+    int substeps = 1;
+    for (State::Fluid& f : st.fluids) {
+        if (f.paused) continue;
+        fluid::Status s = f.world->setGravity(gravity);
+        if (!s) return s;
+        substeps = std::max(substeps, f.world->planSubsteps(dt, f.hooks.get()));
+    }
+    const float h = dt / static_cast<float>(substeps);
+    fluid::Status result = fluid::Status::ok();
+    st.shared.lockstep = true;
+    for (int k = 0; k < substeps; ++k) {
+        for (State::Fluid& f : st.fluids) {
+            if (f.paused) continue;
+            const fluid::Status s = f.world->stepWithSubsteps(h, 1, f.hooks.get());
+            if (!s && result) result = s;
+        }
+        advanceBodies(h);
+    }
+    st.shared.lockstep = false;
+    for (State::Fluid& f : st.fluids) {
+        if (f.paused) continue;
+        fluid::SubstepAccess access(*f.world, h);
+        f.hooks->pushOutOverlaps(access);
+    }
+    return result;
 }
 
 void CoupledWorld::shiftOrigin(const b2Vec2& newOrigin) {
     world_->ShiftOrigin(newOrigin);
-    fluid_->shiftOrigin(toFluid(newOrigin));
+    for (State::Fluid& f : state_->fluids) f.world->shiftOrigin(toFluid(newOrigin));
+}
+
+const std::vector<ContactEvent>& CoupledWorld::contactBeginEvents() const { return state_->shared.contacts.begins(); }
+const std::vector<ContactEvent>& CoupledWorld::contactEndEvents() const { return state_->shared.contacts.ends(); }
+
+void CoupledWorld::onFixtureDestroyed(b2Fixture* fixture) { state_->shared.contacts.fixtureDestroyed(fixture); }
+
+void CoupledWorld::onBodyDestroyed(b2Body* body) {
+    state_->shared.contacts.bodyDestroyed(body);
+    state_->shared.forces.forget(body);
+}
+
+BodyFluidForce CoupledWorld::fluidForce(const b2Body* body) const {
+    BodyFluidForce out;
+    const BodyForceLog::Entry* e = state_->shared.forces.find(body);
+    if (e == nullptr || body == nullptr || state_->lastDt <= 0.0f) return out;
+    out.force = (1.0f / state_->lastDt) * e->impulse;
+    out.torque = e->angularImpulse / state_->lastDt;
+    out.contacts = e->contacts;
+    return out;
+}
+
+void CoupledWorld::setRecordContacts(bool record) { state_->shared.recordAll = record; }
+
+void CoupledWorld::debugDraw(fluid::DebugDraw& draw, std::uint32_t flags) const {
+    for (const State::Fluid& f : state_->fluids) f.world->debugDraw(draw, flags);
+    if (!(flags & fluid::kDrawContacts)) return;
+    for (const ContactLog::Record& c : state_->shared.contacts.contacts())
+        draw.drawContact(toFluid(c.point), toFluid(c.normal), kContactColor);
 }
 
 int CoupledWorld::countParticlesInside(float depth) const {
     int count = 0;
-    const fluid::Vec2* x = fluid_->positions();
-    const int n = fluid_->particleCount();
+    for (const State::Fluid& fw : state_->fluids) count += countInside(*fw.world, depth);
+    return count;
+}
+
+int CoupledWorld::countInside(const fluid::World& fluid, float depth) const {
+    int count = 0;
+    const fluid::Vec2* x = fluid.positions();
+    const int n = fluid.particleCount();
     for (b2Body* body = world_->GetBodyList(); body; body = body->GetNext()) {
         for (b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
             if (f->IsSensor()) continue;
@@ -371,7 +554,7 @@ int CoupledWorld::countParticlesInside(float depth) const {
                 if (x[i].x < box.lowerBound.x || x[i].x > box.upperBound.x || x[i].y < box.lowerBound.y ||
                     x[i].y > box.upperBound.y)
                     continue;
-                if (!shouldCollide(fluid_->material(fluid_->materials()[i]), f->GetFilterData())) continue;
+                if (!shouldCollide(fluid.material(fluid.materials()[i]), f->GetFilterData())) continue;
                 count += insideByMore(f, toBox2d(x[i]), depth);
             }
         }

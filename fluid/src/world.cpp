@@ -301,25 +301,19 @@ Status World::destroyNozzle(NozzleId id) {
     return Status::ok();
 }
 
-Status World::step(float dt, SolidHooks* hooks) {
-    Status s = validateFrameDt(dt);
-    if (!s) return s;
-    Impl& w = *impl_;
-    const auto stepStart = std::chrono::steady_clock::now();
-    StepProfile& prof = w.profile;
-    prof = StepProfile{};
-    if (materialCount() == 0 || (particleCount() == 0 && w.nozzles.empty())) {
-        // Nothing to simulate; solids still advance by the whole frame.
-        if (hooks) {
-            SubstepAccess access(*this, dt);
-            hooks->advance(access, dt);
-        }
-        w.time += dt;
-        prof.totalMilliseconds = millisecondsSince(stepStart);
-        return Status::ok();
-    }
+namespace {
+// The frame's plan, the scene's features and its stiffest spring, as step() uses them (hooks asked
+// whether solids are near); forcedSubsteps > 0 replaces the planned substep count.
+struct FramePlan {
+    SubstepPlan plan;
+    unsigned features = 0;
+    float springStiffness = 0.0f;
+};
 
-    unsigned features = sceneFeatures(w);
+FramePlan planFrame(World::Impl& w, float dt, SolidHooks* hooks, int forcedSubsteps) {
+    FramePlan f;
+    unsigned& features = f.features;
+    features = sceneFeatures(w);
     float fastest = 0.0f;
     for (const Vec2& v : w.particles.velocity) fastest = std::max(fastest, dot(v, v));
     fastest = std::sqrt(fastest);
@@ -334,12 +328,58 @@ Status World::step(float dt, SolidHooks* hooks) {
             fastest = std::max(fastest, hooks->fastestSolidSpeed());
         }
     }
-    w.hooks = hooks;
     float springStiffness = w.springs.maxStiffness();
     for (int m = 0; m < w.materials.size(); ++m)
         springStiffness = std::max(springStiffness, w.materials.def(m).springStiffness * w.springScale);
-    const SubstepPlan plan = w.planner.plan(w.def.solver, w.particles, w.materials, w.def.gravity, w.spacing,
-                                            w.radius, w.compressionC, dt, fastest, springStiffness);
+    SolverDef solver = w.def.solver;
+    if (forcedSubsteps > 0) solver.substeps = forcedSubsteps;
+    f.plan = w.planner.plan(solver, w.particles, w.materials, w.def.gravity, w.spacing, w.radius, w.compressionC,
+                            dt, fastest, springStiffness);
+    f.springStiffness = springStiffness;
+    return f;
+}
+
+Status stepFrame(World& self, World::Impl& w, float dt, SolidHooks* hooks, int forcedSubsteps);
+}  // namespace
+
+Status World::step(float dt, SolidHooks* hooks) { return stepFrame(*this, *impl_, dt, hooks, 0); }
+
+int World::planSubsteps(float dt, SolidHooks* hooks) {
+    if (!validateFrameDt(dt)) return 0;
+    if (materialCount() == 0 || (particleCount() == 0 && impl_->nozzles.empty())) return 0;
+    return planFrame(*impl_, dt, hooks, 0).plan.substeps;
+}
+
+Status World::stepWithSubsteps(float dt, int substeps, SolidHooks* hooks) {
+    if (substeps < 1 || substeps > 1000000)
+        return Status::error("stepWithSubsteps: substeps must be in [1, 1000000] (got " + std::to_string(substeps) +
+                             ")");
+    return stepFrame(*this, *impl_, dt, hooks, substeps);
+}
+
+namespace {
+Status stepFrame(World& self, World::Impl& w, float dt, SolidHooks* hooks, int forcedSubsteps) {
+    Status s = validateFrameDt(dt);
+    if (!s) return s;
+    const auto stepStart = std::chrono::steady_clock::now();
+    StepProfile& prof = w.profile;
+    prof = StepProfile{};
+    if (self.materialCount() == 0 || (self.particleCount() == 0 && w.nozzles.empty())) {
+        // Nothing to simulate; solids still advance by the whole frame.
+        if (hooks) {
+            SubstepAccess access(self, dt);
+            hooks->advance(access, dt);
+        }
+        w.time += dt;
+        prof.totalMilliseconds = millisecondsSince(stepStart);
+        return Status::ok();
+    }
+
+    const FramePlan frame = planFrame(w, dt, hooks, forcedSubsteps);
+    const SubstepPlan& plan = frame.plan;
+    const unsigned features = frame.features;
+    const float springStiffness = frame.springStiffness;
+    w.hooks = hooks;
     prof.stiffnessCapped = w.materials.setStepStiffness(plan.autoStiffness, plan.maxStiffness) ||
                            springStiffness > plan.maxSpringStiffness;
     prof.substeps = plan.substeps;
@@ -366,13 +406,13 @@ Status World::step(float dt, SolidHooks* hooks) {
             if (e.pass == Pass::velocity) dropped += before - w.particles.size();
         }
         if (hooks) {
-            SubstepAccess access(*this, plan.dt);
+            SubstepAccess access(self, plan.dt);
             hooks->advance(access, plan.dt);
         }
         w.time += plan.dt;
     }
     if (hooks && (features & kHasSolids)) {
-        SubstepAccess access(*this, plan.dt);
+        SubstepAccess access(self, plan.dt);
         hooks->finishStep(access);
     }
     w.hooks = nullptr;
@@ -383,6 +423,7 @@ Status World::step(float dt, SolidHooks* hooks) {
                              " particles became non-finite (numerical blow-up) and were removed");
     return Status::ok();
 }
+}  // namespace
 
 Status World::setGravity(Vec2 gravity) {
     if (!isFinite(gravity)) return Status::error("setGravity: gravity must be finite");

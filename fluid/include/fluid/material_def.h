@@ -83,6 +83,10 @@ struct MaterialDef {
     std::uint16_t maskBits = 0xFFFF;
     std::int16_t groupIndex = 0;
 
+    /// Particle-body contact begin/end events for this material's particles
+    /// (CoupledWorld::contactBeginEvents, contactEndEvents); off = the coupling records nothing for them.
+    bool reportContacts = false;
+
     /// Default particle colour, 0xAARRGGBB.
     std::uint32_t color = 0xff3080ffu;
 };

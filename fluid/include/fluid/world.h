@@ -129,6 +129,13 @@ public:
     /// after each substep (see SolidHooks; the Box2D coupling uses this). Fails without changing
     /// anything on a non-finite or non-positive dt; reports an error if the state became non-finite.
     Status step(float dt, SolidHooks* hooks = nullptr);
+    /// The substep count step(dt, hooks) would choose now (0 when there is nothing to simulate, or dt
+    /// is not finite and positive). Asks hooks->hasSolidsNear, like step. For a collider that steps
+    /// several fluid worlds in lockstep with one rigid-body world (CoupledWorld::addFluidWorld).
+    int planSubsteps(float dt, SolidHooks* hooks = nullptr);
+    /// step() with the substep count forced to `substeps` in [1, 1000000] instead of planned (as
+    /// SolverDef::substeps does); the stiffness caps follow the forced substep length dt / substeps.
+    Status stepWithSubsteps(float dt, int substeps, SolidHooks* hooks = nullptr);
 
     /// Replaces the gravity acceleration [m/s^2] (the Box2D coupling copies the b2World's).
     Status setGravity(Vec2 gravity);
