@@ -32,6 +32,7 @@ add_executable(coupling-tests
   coupling/contact_test.cpp
   coupling/world_test.cpp
   coupling/springs_coupling_test.cpp
+  coupling/events_test.cpp
 )
 target_link_libraries(coupling-tests PRIVATE coupling Catch2::Catch2)
 target_include_directories(coupling-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -42,9 +42,9 @@ void ContactLog::beginStep() {
 }
 
 void ContactLog::record(fluid::ParticleId id, int world, b2Fixture* fixture, b2Body* body, const b2Vec2& point,
-                        const b2Vec2& normal, bool reported) {
+                        const b2Vec2& normal, bool reported, bool touched) {
     current_.push_back(Record{id.slot, id.generation, world, fixture, body, point, normal, sequence_++, reported,
-                              false});
+                              touched, false, !touched});
 }
 
 void ContactLog::finishStep() {
@@ -55,33 +55,42 @@ void ContactLog::finishStep() {
     });
     std::size_t out = 0;
     for (std::size_t i = 0; i < current_.size(); ++i) {
-        if (out > 0 && key(current_[out - 1]) == key(current_[i]))
-            current_[out - 1] = current_[i];  // a later touch of the same pair
-        else
+        if (out > 0 && key(current_[out - 1]) == key(current_[i])) {
+            const bool touched = current_[out - 1].touched || current_[i].touched;
+            current_[out - 1] = current_[i];  // the pair's last point
+            current_[out - 1].touched = touched;
+            current_[out - 1].drop = !touched;
+        } else {
             current_[out++] = current_[i];
+        }
     }
     current_.resize(out);
 
-    // Merge the two sorted lists; only pairs whose material reports take part.
+    // Merge the two sorted lists; only pairs whose material reports take part. A pair only near the
+    // surface (not touched) continues a contact of the previous step, or is dropped.
     std::size_t i = nextReported(previous_, 0), j = nextReported(current_, 0);
     while (i < previous_.size() || j < current_.size()) {
         if (j == current_.size() || (i < previous_.size() && key(previous_[i]) < key(current_[j]))) {
             ends_.push_back(event(previous_[i]));
             i = nextReported(previous_, i + 1);
         } else if (i == previous_.size() || key(current_[j]) < key(previous_[i])) {
-            begins_.push_back(event(current_[j]));
+            if (current_[j].touched) begins_.push_back(event(current_[j]));
             j = nextReported(current_, j + 1);
         } else {
             // Same particle, same address: the same fixture unless the game said it was destroyed
             // (then the address was reused by a new one).
             if (previous_[i].gone) {
                 ends_.push_back(event(previous_[i]));
-                begins_.push_back(event(current_[j]));
+                if (current_[j].touched) begins_.push_back(event(current_[j]));
+            } else {
+                current_[j].drop = false;  // kept alive
             }
             i = nextReported(previous_, i + 1);
             j = nextReported(current_, j + 1);
         }
     }
+    current_.erase(std::remove_if(current_.begin(), current_.end(), [](const Record& r) { return r.drop; }),
+                   current_.end());
     previous_.swap(current_);
     current_.clear();
 }

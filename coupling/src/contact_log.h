@@ -16,11 +16,13 @@ class ContactLog {
 public:
     /// Starts a step: no contact recorded yet, last step's events cleared.
     void beginStep();
-    /// Records a touch of particle `id` of fluid world `world` with fixture (of body) during a substep;
-    /// point and normal in world coordinates [m]. reported = the material asked for events (others are
-    /// recorded only for the debug drawing).
+    /// Records particle `id` of fluid world `world` at fixture (of body) during a substep; point and
+    /// normal in world coordinates [m]. touched = a real contact; otherwise the particle is only near
+    /// the surface, which keeps a contact of the previous step alive but begins none (hysteresis: a
+    /// resting particle nudged off the surface by the fluid's pressure does not end and re-begin its
+    /// contact). reported = the material asked for events (others are recorded only for debugDraw).
     void record(fluid::ParticleId id, int world, b2Fixture* fixture, b2Body* body, const b2Vec2& point,
-                const b2Vec2& normal, bool reported);
+                const b2Vec2& normal, bool reported, bool touched);
     /// Ends a step: one contact per (particle, fixture) pair, keeping its last point, and the events.
     void finishStep();
 
@@ -42,7 +44,9 @@ public:
         b2Vec2 normal;
         std::uint32_t sequence;  // order of recording, so the last touch of a pair wins
         bool reported;
+        bool touched;
         bool gone;               // fixture or body destroyed since (told by the game)
+        bool drop;               // near only, and no contact to keep: not a contact of this step
     };
     /// The last completed step's contacts, one per pair.
     const std::vector<Record>& contacts() const { return previous_; }

@@ -202,6 +202,7 @@ public:
                 b2Vec2 endLocal = end;
                 b2Vec2 normal;
                 if (contact.kind == ParticleContact::kNone) {
+                    if (record && m.reportContacts) recordNear(cand, i, end, r, access.spacing());
                     if (m.stickiness <= 0.0f) continue;
                     // Stickiness (Clavet §6.2): drawn towards a surface within d_stick.
                     float d;
@@ -240,7 +241,7 @@ public:
                     ++owner_.stats_.pushedOut;
                     if (record && (m.reportContacts || shared_.recordAll))
                         shared_.contacts.record(fluid_.idAt(i), index_, f, body, b2Mul(next, contact.center) - r * n,
-                                                n, m.reportContacts);
+                                                n, m.reportContacts, true);
                     continue;
                 }
                 // Velocities relative to the surface at the contact (moving, rotating bodies).
@@ -266,7 +267,7 @@ public:
                 ++owner_.stats_.contacts;
                 if (record && (m.reportContacts || shared_.recordAll) && contact.kind != ParticleContact::kNone)
                     shared_.contacts.record(fluid_.idAt(i), index_, f, body, b2Mul(next, contact.center) - r * n, n,
-                                            m.reportContacts);
+                                            m.reportContacts, true);
                 if (!dynamic) continue;
                 const float mass = access.mass(material[i]);
                 const float given = 0.5f * mass * (vOld.LengthSquared() - vNew.LengthSquared());
@@ -332,6 +333,19 @@ private:
         b2AABB box;             // swept, grown box of the child
         int slot = -1;          // impulse slot (dynamic bodies only)
     };
+
+    // A reporting particle that does not touch the child this substep but lies within half a spacing of
+    // its surface (local end position `end`): keeps a contact of the previous step alive.
+    void recordNear(const Candidate& cand, int i, const b2Vec2& end, float r, float spacing) {
+        float d;
+        b2Vec2 closest;
+        if (!distanceToShape(cand.geometry, end, d, closest) || d - r >= 0.5f * spacing) return;
+        b2Vec2 normal = end - closest;
+        normal.Normalize();
+        const b2Vec2 n = b2Mul(cand.next.q, normal);
+        const b2Vec2 point = b2Mul(cand.next, closest) + cand.geometry.proxy.m_radius * n;
+        shared_.contacts.record(fluid_.idAt(i), index_, cand.geometry.fixture, cand.body, point, n, true, false);
+    }
 
     // Velocity of the body's surface at a world point at the substep's end [m/s]; 0 for static bodies.
     static b2Vec2 surfaceVelocityAt(const Candidate& c, const b2Vec2& point) {
