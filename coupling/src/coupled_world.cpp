@@ -1,5 +1,7 @@
 // A fluid world stepped together with a user-owned b2World. One call to CoupledWorld::step(dt):
 //
+//   clear the step's records (contacts, per-body forces)
+//   one fluid world running (the usual case):
 //   gravity <- b2World::GetGravity()
 //   fluid::World::step(dt, hooks):  plan substeps (fluid speed, stiffness, fastest body near fluid)
 //   for each substep of length h = dt / n:
@@ -8,18 +10,28 @@
 //                        swept particle-vs-shape test in the body's frame (pose now -> pose + v h),
 //                        project the particle onto the surface, remove the normal relative velocity,
 //                        Coulomb friction, restitution, stickiness (Clavet §6, §6.2);
-//                        the particle's momentum change goes to the body, at the contact point
+//                        the particle's momentum change goes to the body, at the contact point;
+//                        contacts of reportContacts materials (or all, setRecordContacts) are recorded
 //     fluid: container -> velocity (v = (x - xPrev) / h)
-//     hooks.advance:   each dynamic body gets its summed impulse once (energy-limited), then
-//                      b2World::Step(h): bodies and particles advance by the same substeps
+//     hooks.advance:   each dynamic body gets its summed impulse once (energy-limited; the totals
+//                      go to the per-body force log), then b2World::Step(h): bodies and particles
+//                      advance by the same substeps
 //   hooks.finishStep:  particles left overlapping a body (it moved further than predicted) are
 //                      moved out, position only
+//   several running: n = max over them of World::planSubsteps(dt); for each substep of h = dt / n:
+//     every running world: World::stepWithSubsteps(h, 1, its hooks) (as above; advance and finishStep
+//     do nothing), then the impulses of all of them applied once and b2World::Step(h); after the
+//     last substep every running world's finishStep clean-up
+//   none running (all paused): b2World::Step(dt)
+//   contact records -> one per (particle, fixture) pair -> begin/end events against the last step
 //
-// No pointer to a body or fixture is kept between calls: every substep walks the world's body list.
+// No pointer to a body or fixture is dereferenced after the step it was found in: every substep walks
+// the world's body list; the contact and force records of the last step only compare addresses.
 #include "coupling/coupled_world.h"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
 
