@@ -289,3 +289,22 @@ TEST_CASE("destroyed fixtures and bodies: contacts end with the documented point
     CHECK(nullEnds == 1);
     CHECK(s.coupled->contactBeginEvents().empty());
 }
+
+TEST_CASE("World::planSubsteps is what step plans; stepWithSubsteps forces the count", "[coupling][events]") {
+    testing::CoupledScene s = testing::makeCoupled(kSpacing, kGravity);
+    REQUIRE(s.fluid().planSubsteps(kFrame) == 0);  // no particles: nothing to simulate
+    REQUIRE(s.fluid().fillBox(fluid::Aabb{{0.0f, 0.0f}, {0.5f, 0.5f}}, fluid::FillDef{}));
+    for (int k = 0; k < 5; ++k) {
+        const int planned = s.fluid().planSubsteps(kFrame);
+        REQUIRE(s.fluid().step(kFrame));
+        CHECK(s.fluid().profile().substeps == planned);
+    }
+    REQUIRE(s.fluid().stepWithSubsteps(kFrame, 3));
+    CHECK(s.fluid().profile().substeps == 3);
+    CHECK(s.fluid().profile().substepDt == kFrame / 3.0f);
+    const Snapshot before(s.fluid());
+    CHECK(!s.fluid().stepWithSubsteps(kFrame, 0));
+    CHECK(!s.fluid().stepWithSubsteps(-1.0f, 2));
+    CHECK(s.fluid().planSubsteps(std::nanf("")) == 0);
+    CHECK(before.sameAs(s.fluid()));
+}
