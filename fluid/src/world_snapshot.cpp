@@ -226,6 +226,7 @@ void materialFields(Io& io, const MaterialDef& d) {
     io("MaterialDef.color", d.color);
     io("MaterialDef.gravityScale", d.gravityScale);
     io("MaterialDef.colorMixing", d.colorMixing);
+    io("MaterialDef.reportContacts", d.reportContacts);
 }
 
 // Configuration: what the world was created with and restore requires to be the same.
