@@ -19,6 +19,14 @@ inline std::unique_ptr<fluid::World> makeWorld(const fluid::WorldDef& def,
     return std::move(created.value);
 }
 
+/// A world def without gravity at 2 cm spacing, for tests of single particles and small clouds.
+inline fluid::WorldDef weightlessDef() {
+    fluid::WorldDef def;
+    def.gravity = fluid::Vec2{0.0f, 0.0f};
+    def.particleSpacing = 0.02f;
+    return def;
+}
+
 /// Particles World::fillBox puts in a width x height box at the given spacing: the fluid's triangular
 /// lattice has rows sqrt(sqrt(3)/2) s apart and sites s / sqrt(sqrt(3)/2) apart along a row; rows start
 /// half a row above the bottom, sites a quarter (even rows) or three quarters (odd rows) of a site from

@@ -71,14 +71,7 @@ std::string helpText() {
         "non-finite, 2 bad command line.\n"
         "\n"
         "scenes:\n";
-    for (const scenes::SceneInfo& info : scenes::sceneList()) {
-        text += "  ";
-        text += info.name;
-        text += " - ";
-        text += info.description;
-        text += '\n';
-    }
-    return text;
+    return text + scenes::sceneListText();
 }
 
 ParseResult parseCommandLine(int argc, char** argv) {

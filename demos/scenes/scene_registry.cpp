@@ -69,4 +69,16 @@ fluid::Result<std::unique_ptr<Scene>> createScene(const std::string& name, const
     return info->create(options);
 }
 
+std::string sceneListText() {
+    std::string text;
+    for (const SceneInfo& info : sceneList()) {
+        text += "  ";
+        text += info.name;
+        text += " - ";
+        text += info.description;
+        text += '\n';
+    }
+    return text;
+}
+
 }  // namespace scenes

@@ -19,6 +19,9 @@ struct SceneInfo {
 /// Every scene, in the order fluid-demo --list prints them.
 const std::vector<SceneInfo>& sceneList();
 
+/// Every scene as "  name - description" lines, for a --help text.
+std::string sceneListText();
+
 /// The scene of that name, or null.
 const SceneInfo* findScene(const std::string& name);
 

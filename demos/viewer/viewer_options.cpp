@@ -68,14 +68,7 @@ std::string viewerHelpText() {
         "Exit status: 0 ok, 1 SDL or the scene failed, 2 bad command line.\n"
         "\n"
         "scenes:\n";
-    for (const scenes::SceneInfo& info : scenes::sceneList()) {
-        text += "  ";
-        text += info.name;
-        text += " - ";
-        text += info.description;
-        text += '\n';
-    }
-    return text;
+    return text + scenes::sceneListText();
 }
 
 ViewerParseResult parseViewerCommandLine(int argc, char** argv) {

@@ -13,13 +13,6 @@ namespace {
 
 constexpr float kDt = 1.0f / 60.0f;
 
-WorldDef weightless() {
-    WorldDef def;
-    def.gravity = Vec2{0.0f, 0.0f};
-    def.particleSpacing = 0.02f;
-    return def;
-}
-
 std::uint64_t stateHash(const World& w) {
     std::uint64_t h = 1469598103934665603ull;
     auto mix = [&](const void* data, std::size_t bytes) {
@@ -38,7 +31,7 @@ std::uint64_t stateHash(const World& w) {
 }  // namespace
 
 TEST_CASE("forces and impulses change a particle's velocity by F dt / m and J / m", "[fluid][controls]") {
-    auto w = testing::makeWorld(weightless());
+    auto w = testing::makeWorld(testing::weightlessDef());
     ParticleDef a, b;
     a.position = Vec2{0.0f, 0.0f};
     b.position = Vec2{1.0f, 0.0f};  // far apart: no pressure between them
@@ -62,7 +55,7 @@ TEST_CASE("forces and impulses change a particle's velocity by F dt / m and J / 
 }
 
 TEST_CASE("an impulse on an object changes its momentum by exactly that impulse", "[fluid][controls]") {
-    auto w = testing::makeWorld(weightless());
+    auto w = testing::makeWorld(testing::weightlessDef());
     ObjectDef jelly;
     jelly.stiffness = 50.0f;
     const ObjectId id = w->createObjectBox(Aabb{{0.0f, 0.0f}, {0.2f, 0.2f}}, jelly).value;
@@ -118,7 +111,7 @@ TEST_CASE("a paused world changes nothing, and resumes where it stopped", "[flui
 }
 
 TEST_CASE("a material changed at run time takes effect, a bad change is refused", "[fluid][controls]") {
-    auto w = testing::makeWorld(weightless());
+    auto w = testing::makeWorld(testing::weightlessDef());
     REQUIRE(w->fillBox(Aabb{{0.0f, 0.0f}, {0.2f, 0.2f}}, FillDef{}));
     REQUIRE(w->step(kDt));
     CHECK(w->profile()[Pass::viscosity].runs == 0);
@@ -171,7 +164,7 @@ TEST_CASE("render interpolation blends between the start and the end of the last
 }
 
 TEST_CASE("colour mixing moves touching colours together and conserves each channel", "[fluid][controls]") {
-    auto w = testing::makeWorld(weightless());
+    auto w = testing::makeWorld(testing::weightlessDef());
     MaterialDef dye;
     dye.colorMixing = 20.0f;
     REQUIRE(w->setMaterial(0, dye));

@@ -15,13 +15,6 @@ namespace {
 
 constexpr float kDt = 1.0f / 60.0f;
 
-WorldDef weightless() {
-    WorldDef def;
-    def.gravity = Vec2{0.0f, 0.0f};
-    def.particleSpacing = 0.02f;
-    return def;
-}
-
 bool sameId(ParticleId a, ParticleId b) { return a.slot == b.slot && a.generation == b.generation; }
 
 int countReason(const World& w, DestructionReason reason) {
@@ -33,7 +26,7 @@ int countReason(const World& w, DestructionReason reason) {
 }  // namespace
 
 TEST_CASE("particles with a lifetime are destroyed once it runs out, and reported", "[fluid][sources]") {
-    auto w = testing::makeWorld(weightless());
+    auto w = testing::makeWorld(testing::weightlessDef());
     ParticleDef shortLived;
     shortLived.position = Vec2{0.0f, 0.0f};
     shortLived.lifetime = 0.24f;
@@ -63,7 +56,7 @@ TEST_CASE("particles with a lifetime are destroyed once it runs out, and reporte
 }
 
 TEST_CASE("fills, nozzles and emitters give their particles the lifetime they ask for", "[fluid][sources]") {
-    auto w = testing::makeWorld(weightless());
+    auto w = testing::makeWorld(testing::weightlessDef());
     FillDef fill;
     fill.lifetime = 0.09f;
     const int filled = w->fillBox(Aabb{{0.0f, 0.0f}, {0.2f, 0.2f}}, fill).value;
@@ -91,7 +84,7 @@ TEST_CASE("fills, nozzles and emitters give their particles the lifetime they as
 
 TEST_CASE("an emitter spawns its rate, spread over its region, and repeats exactly", "[fluid][sources]") {
     auto run = [](std::vector<Vec2>& positions) {
-        auto w = testing::makeWorld(weightless());
+        auto w = testing::makeWorld(testing::weightlessDef());
         EmitterDef e;
         e.region = RegionDef::makeCircle(Vec2{0.0f, 0.0f}, 0.3f);
         e.rate = 450.0f;
@@ -114,7 +107,7 @@ TEST_CASE("an emitter spawns its rate, spread over its region, and repeats exact
 }
 
 TEST_CASE("an emitter inside fluid only fills the gaps", "[fluid][sources]") {
-    WorldDef def = weightless();
+    WorldDef def = testing::weightlessDef();
     def.solver.substeps = 1;  // every spawn happens at the step's start
     auto w = testing::makeWorld(def);
     const Aabb box{{0.0f, 0.0f}, {0.4f, 0.4f}};
@@ -162,7 +155,7 @@ TEST_CASE("a sink over the floor lets no particle below it", "[fluid][sources]")
 
 TEST_CASE("the particle limit refuses or destroys the oldest, as the policy says", "[fluid][sources]") {
     SECTION("refuse") {
-        WorldDef def = weightless();
+        WorldDef def = testing::weightlessDef();
         def.maxParticles = 100;
         auto w = testing::makeWorld(def);
         const Result<int> filled = w->fillBox(Aabb{{0.0f, 0.0f}, {1.0f, 1.0f}}, FillDef{});
@@ -186,7 +179,7 @@ TEST_CASE("the particle limit refuses or destroys the oldest, as the policy says
         CHECK(w->particleCount() == 100);  // the nozzle took the one free place
     }
     SECTION("destroy oldest") {
-        WorldDef def = weightless();
+        WorldDef def = testing::weightlessDef();
         def.maxParticles = 100;
         def.limitPolicy = ParticleLimitPolicy::destroyOldest;
         auto w = testing::makeWorld(def);
@@ -218,7 +211,7 @@ TEST_CASE("the particle limit refuses or destroys the oldest, as the policy says
 }
 
 TEST_CASE("destroy calls report user events with the particle's handle and data", "[fluid][sources]") {
-    auto w = testing::makeWorld(weightless());
+    auto w = testing::makeWorld(testing::weightlessDef());
     ParticleDef d;
     d.userData = 7;
     const ParticleId id = w->createParticle(d).value;
@@ -230,7 +223,7 @@ TEST_CASE("destroy calls report user events with the particle's handle and data"
 }
 
 TEST_CASE("bad emitter and sink definitions are refused", "[fluid][sources][validation]") {
-    auto w = testing::makeWorld(weightless());
+    auto w = testing::makeWorld(testing::weightlessDef());
     EmitterDef e;
     e.region = RegionDef::makeBox(Aabb{{0.0f, 0.0f}, {1.0f, 1.0f}});
     e.rate = 0.0f;
@@ -251,7 +244,7 @@ TEST_CASE("bad emitter and sink definitions are refused", "[fluid][sources][vali
     ParticleDef p;
     p.lifetime = -1.0f;
     CHECK_FALSE(w->createParticle(p));
-    WorldDef bad = weightless();
+    WorldDef bad = testing::weightlessDef();
     bad.maxParticles = -1;
     CHECK_FALSE(World::create(bad));
 }
