@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "neighbor_grid.h"
 #include "particle_store.h"
 
 namespace fluid {
@@ -25,21 +24,27 @@ Vec2 Emitter::point(std::uint64_t n) const {
                 static_cast<float>(r.center.y + rad * std::sin(angle))};
 }
 
-int Emitter::emit(ParticleStore& particles, const NeighborGrid& grid, float spacing, std::uint32_t color,
-                  double time, float dt, int capacity) {
+int Emitter::emit(ParticleStore& particles, float spacing, std::uint32_t color, double time, float dt,
+                  int capacity) {
     if (!alive || time < def.startTime || time > def.stopTime) return 0;
     owed += static_cast<double>(def.rate) * dt;
     if (owed < 1.0) return 0;
-    const int gridded = static_cast<int>(grid.order().size());
-    const int firstNew = std::min(gridded, particles.size());
+    // The particles near the region, by one pass over all of them: the grid may be stale (particles
+    // destroyed since it was built shift every index), and a pass costs about a nanosecond per
+    // particle, only in substeps where the emitter spawns.
+    const float reach = spacing;
+    const Aabb box = def.region.kind == RegionDef::Kind::box
+                         ? def.region.box
+                         : Aabb{def.region.center - Vec2{def.region.radius, def.region.radius},
+                                def.region.center + Vec2{def.region.radius, def.region.radius}};
     nearby_.clear();
-    if (gridded <= particles.size()) {
-        const Aabb box = def.region.kind == RegionDef::Kind::box
-                             ? def.region.box
-                             : Aabb{def.region.center - Vec2{def.region.radius, def.region.radius},
-                                    def.region.center + Vec2{def.region.radius, def.region.radius}};
-        grid.gatherInBox(box, spacing, nearby_);
+    for (int i = 0; i < particles.size(); ++i) {
+        const Vec2 x = particles.position[static_cast<std::size_t>(i)];
+        if (x.x >= box.lower.x - reach && x.x <= box.upper.x + reach && x.y >= box.lower.y - reach &&
+            x.y <= box.upper.y + reach)
+            nearby_.push_back(i);
     }
+    const int firstNew = particles.size();
     const float close2 = 0.25f * spacing * spacing;
     auto near = [&](int i, Vec2 p) {
         const Vec2 d = particles.position[static_cast<std::size_t>(i)] - p;
@@ -48,7 +53,7 @@ int Emitter::emit(ParticleStore& particles, const NeighborGrid& grid, float spac
     auto occupied = [&](Vec2 p) {
         for (int i : nearby_)
             if (near(i, p)) return true;
-        for (int i = firstNew; i < particles.size(); ++i)  // spawned since the grid was built
+        for (int i = firstNew; i < particles.size(); ++i)  // spawned by this call
             if (near(i, p)) return true;
         return false;
     };

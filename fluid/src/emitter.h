@@ -9,7 +9,6 @@
 
 namespace fluid {
 
-class NeighborGrid;
 class ParticleStore;
 
 struct Emitter {
@@ -21,9 +20,7 @@ struct Emitter {
 
     /// Spawns this substep's share of the rate, at most `capacity` particles; returns how many it
     /// spawned. Points closer than half a spacing to a particle are skipped (and not retried).
-    /// grid: the last substep's grid over the particles (may be stale by a substep).
-    int emit(ParticleStore& particles, const NeighborGrid& grid, float spacing, std::uint32_t color, double time,
-             float dt, int capacity);
+    int emit(ParticleStore& particles, float spacing, std::uint32_t color, double time, float dt, int capacity);
 
     /// Point n of the R2 sequence (Roberts 2018, the plastic-number generalisation of the golden ratio
     /// sequence) mapped into the region: evenly spread for any number of points, and repeatable.

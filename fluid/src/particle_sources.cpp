@@ -76,18 +76,6 @@ void expireParticles(World::Impl& w) {
 
 void emitAndDrain(World::Impl& w, float dt) {
     ParticleStore& p = w.particles;
-    bool anySink = false;
-    for (const World::Impl::Sink& s : w.sinks) anySink |= s.alive;
-    if (anySink) {
-        int count = 0;
-        w.sourceRemoval.assign(static_cast<std::size_t>(p.size()), 0);
-        for (int i = 0; i < p.size(); ++i) {
-            const bool in = insideAnySink(w, p.position[static_cast<std::size_t>(i)]);
-            w.sourceRemoval[static_cast<std::size_t>(i)] = in;
-            count += in;
-        }
-        if (count > 0) w.removeMarked(w.sourceRemoval, DestructionReason::sink);
-    }
     // Capacity for this pass: under refuse, what is left below the limit; under destroyOldest, any
     // amount (the oldest make room afterwards, so the new particles are never the ones to go).
     const int limit = w.def.maxParticles;
@@ -103,8 +91,21 @@ void emitAndDrain(World::Impl& w, float dt) {
         const int first = p.size();
         const int capacity = refuse ? std::max(0, limit - p.size()) : unlimited;
         const std::uint32_t color = e.def.color != 0 ? e.def.color : w.materials.def(e.def.material).color;
-        e.emit(p, w.grid, w.spacing, color, w.time, dt, capacity);
+        e.emit(p, w.spacing, color, w.time, dt, capacity);
         setLifetimes(w, first, e.def.lifetime);
+    }
+    // Sinks after the sources: the nozzles' look-up of the last grid stays valid until something goes.
+    bool anySink = false;
+    for (const World::Impl::Sink& s : w.sinks) anySink |= s.alive;
+    if (anySink) {
+        int count = 0;
+        w.sourceRemoval.assign(static_cast<std::size_t>(p.size()), 0);
+        for (int i = 0; i < p.size(); ++i) {
+            const bool in = insideAnySink(w, p.position[static_cast<std::size_t>(i)]);
+            w.sourceRemoval[static_cast<std::size_t>(i)] = in;
+            count += in;
+        }
+        if (count > 0) w.removeMarked(w.sourceRemoval, DestructionReason::sink);
     }
     if (limit > 0 && !refuse && p.size() > limit) destroyOldest(w, p.size() - limit);
 }

@@ -16,8 +16,8 @@ void setLifetimes(World::Impl& w, int first, float lifetime);
 /// Destroys the particles whose lifetime has run out (DestructionReason::lifetime).
 void expireParticles(World::Impl& w);
 
-/// The emit pass: sinks drain (DestructionReason::sink), then nozzles and emitters spawn within the
-/// particle limit.
+/// The emit pass: nozzles and emitters spawn within the particle limit, then sinks drain
+/// (DestructionReason::sink) and, under destroyOldest, the oldest particles over the limit go.
 void emitAndDrain(World::Impl& w, float dt);
 
 /// Adds the forces the game applied since the last step to the velocities (a = F/m over dt).
