@@ -43,13 +43,16 @@ long long allocationsAfterWarmUp(int threads) {
 }
 
 // A steady stream: an emitter pours, particles live 1.5 s, a sink drains the floor, colours mix, the
-// game pushes particles every frame; once the count is steady nothing is allocated.
+// game pushes particles every frame; the particle limit (destroy oldest) pins the count, so that the
+// columns reach their size in the warm-up whatever the splashing does; after it nothing is allocated.
 long long streamAllocationsAfterWarmUp() {
     using namespace fluid;
     WorldDef def;
     def.particleSpacing = 0.02f;
     def.container.enabled = true;
     def.container.box = Aabb{{0, 0}, {1, 1.5f}};
+    def.maxParticles = 700;
+    def.limitPolicy = ParticleLimitPolicy::destroyOldest;
     auto w = std::move(World::create(def).value);
     MaterialDef dye;
     dye.colorMixing = 2.0f;
@@ -67,7 +70,7 @@ long long streamAllocationsAfterWarmUp() {
         if (w->particleCount() > 10) w->applyForce(0, 10, Vec2{0.01f, 0.0f});
         w->step(1.0f / 60.0f);
     };
-    for (int k = 0; k < 240; ++k) frame();  // warm-up: the stream and its buffers reach steady state
+    for (int k = 0; k < 300; ++k) frame();  // warm-up: the stream and its buffers reach steady state
     const long long before = gAllocations;
     for (int k = 0; k < 60; ++k) frame();
     const long long during = gAllocations - before;

@@ -9,7 +9,12 @@ xvfb_run="$3"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-timeout 25 "$xvfb_run" -a -s "-screen 0 1024x768x24" "$viewer" --scene dam_break --particles 2000 --frames 5 \
+# Under the sanitizer build, LeakSanitizer reports what the window system's libraries keep at exit
+# (libdbus, and the GL driver Mesa loads with dlopen, whose frames have no module name to suppress).
+# That is not our memory: leak checking stays on for everything else, and the viewer's own code is
+# covered by viewer-tests, which run without a window.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    timeout 25 "$xvfb_run" -a -s "-screen 0 1024x768x24" "$viewer" --scene dam_break --particles 2000 --frames 5 \
     --screenshot "$work/shot.png"
 echo "screenshot:"
 "$checker" "$work/shot.png"
