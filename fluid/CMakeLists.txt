@@ -40,9 +40,12 @@ target_include_directories(fluid
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The pair loops vectorise only when the compiler may reorder float sums and ignore errno; these
 # flags stay on the hot pass files (same binary every run, so results stay deterministic).
+# -ffinite-math-only (no NaN or infinity in these loops; a blow-up is caught by the velocity pass,
+# another file) made dam_break 50k 109 -> 103 ns per particle and substep on one thread with
+# bit-identical results in dam_break, goo_pour, floating_crates and jelly_drop.
 set_source_files_properties(
   src/passes/apply_viscosity.cpp src/passes/relax_double_density.cpp
-  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fassociative-math;-fno-signed-zeros")
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fassociative-math;-fno-signed-zeros;-ffinite-math-only")
 # The built-in ThreadPool (src/thread_pool.cpp) uses std::thread.
 find_package(Threads REQUIRED)
 target_link_libraries(fluid PUBLIC Threads::Threads)
