@@ -387,12 +387,27 @@ struct CoupledWorld::State {
     float lastDt = 0.0f;  // of the last step [s]
 };
 
+namespace {
+// A fluid world for a b2World: the def with the b2World's gravity.
+fluid::Result<std::unique_ptr<fluid::World>> createFluidFor(const b2World& world, const fluid::WorldDef& def) {
+    fluid::WorldDef d = def;
+    d.gravity = toFluid(world.GetGravity());
+    return fluid::World::create(d);
+}
+}  // namespace
+
 CoupledWorld::CoupledWorld(b2World* world, std::unique_ptr<fluid::World> fluid, const CouplingDef& def)
     : world_(world), def_(def), state_(std::make_unique<State>()) {
+    attach(std::move(fluid));
+}
+
+int CoupledWorld::attach(std::unique_ptr<fluid::World> fluid) {
+    const int index = fluidWorldCount();
     State::Fluid f;
-    f.hooks = std::make_unique<Hooks>(*this, state_->shared, *fluid, 0);
+    f.hooks = std::make_unique<Hooks>(*this, state_->shared, *fluid, index);
     f.world = std::move(fluid);
     state_->fluids.push_back(std::move(f));
+    return index;
 }
 
 CoupledWorld::~CoupledWorld() = default;
@@ -408,9 +423,7 @@ fluid::Result<std::unique_ptr<CoupledWorld>> CoupledWorld::create(b2World* world
         r.status = fluid::Status::error("CouplingDef.velocityIterations must be >= 1 and positionIterations >= 0");
         return r;
     }
-    fluid::WorldDef d = fluidDef;
-    d.gravity = toFluid(world->GetGravity());
-    auto created = fluid::World::create(d);
+    auto created = createFluidFor(*world, fluidDef);
     if (!created) {
         r.status = created.status;
         return r;
@@ -421,19 +434,12 @@ fluid::Result<std::unique_ptr<CoupledWorld>> CoupledWorld::create(b2World* world
 
 fluid::Result<int> CoupledWorld::addFluidWorld(const fluid::WorldDef& def) {
     fluid::Result<int> r;
-    fluid::WorldDef d = def;
-    d.gravity = toFluid(world_->GetGravity());
-    auto created = fluid::World::create(d);
+    auto created = createFluidFor(*world_, def);
     if (!created) {
         r.status = created.status;
         return r;
     }
-    const int index = fluidWorldCount();
-    State::Fluid f;
-    f.hooks = std::make_unique<Hooks>(*this, state_->shared, *created.value, index);
-    f.world = std::move(created.value);
-    state_->fluids.push_back(std::move(f));
-    r.value = index;
+    r.value = attach(std::move(created.value));
     return r;
 }
 

@@ -8,32 +8,16 @@
 
 #include <fluid/presets.h>
 
+#include "scenes/parse_number.h"
 #include "scenes/scene_registry.h"
 
 namespace fluid_demo {
 namespace {
 
-bool parseInt(const std::string& text, long long min, int& out) {
-    if (text.empty()) return false;
-    errno = 0;
-    char* end = nullptr;
-    const long long value = std::strtoll(text.c_str(), &end, 10);
-    if (errno != 0 || *end != '\0' || value < min || value > INT_MAX) return false;
-    out = static_cast<int>(value);
-    return true;
-}
+using scenes::parsePositive;
 
-bool parsePositive(const std::string& text, float& out) {
-    if (text.empty()) return false;
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (errno != 0 || *end != '\0' || !std::isfinite(value) || !(value > 0.0)) return false;
-    const float asFloat = static_cast<float>(value);
-    if (!(asFloat > 0.0f) || !std::isfinite(asFloat)) return false;
-    out = asFloat;
-    return true;
-}
+// An integer >= min (up to INT_MAX).
+bool parseInt(const std::string& text, long long min, int& out) { return scenes::parseInt(text, min, INT_MAX, out); }
 
 bool isPreset(const std::string& name) {
     fluid::SolverPreset preset;

@@ -6,32 +6,14 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "scenes/parse_number.h"
 #include "scenes/scene_registry.h"
 
 namespace viewer {
 namespace {
 
-bool parseInt(const std::string& text, long long min, long long max, int& out) {
-    if (text.empty()) return false;
-    errno = 0;
-    char* end = nullptr;
-    const long long value = std::strtoll(text.c_str(), &end, 10);
-    if (errno != 0 || *end != '\0' || value < min || value > max) return false;
-    out = static_cast<int>(value);
-    return true;
-}
-
-bool parsePositive(const std::string& text, float& out) {
-    if (text.empty()) return false;
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (errno != 0 || *end != '\0' || !std::isfinite(value) || !(value > 0.0)) return false;
-    const float asFloat = static_cast<float>(value);
-    if (!(asFloat > 0.0f) || !std::isfinite(asFloat)) return false;
-    out = asFloat;
-    return true;
-}
+using scenes::parseInt;
+using scenes::parsePositive;
 
 // "WxH" with both sides from 64 to 8192 pixels.
 bool parseWindowSize(const std::string& text, int& width, int& height) {

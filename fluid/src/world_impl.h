@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <memory>
 #include <vector>
 
@@ -96,6 +97,13 @@ struct World::Impl {
     /// Removes the marked particles and every spring that loses an end (all removals go here, so no
     /// spring can point at a recycled handle slot, and every removal is reported as an event).
     void removeMarked(const std::vector<std::uint8_t>& remove, DestructionReason reason = DestructionReason::user);
+
+    /// Ok when object id exists (created and not destroyed), else an error naming it.
+    Status checkObject(ObjectId id) const {
+        if (id < 0 || id >= static_cast<ObjectId>(objects.size()) || !objects[static_cast<std::size_t>(id)].alive)
+            return Status::error("object " + std::to_string(id) + " does not exist (destroyed already?)");
+        return Status::ok();
+    }
 };
 
 }  // namespace fluid

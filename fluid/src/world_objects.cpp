@@ -72,12 +72,6 @@ Result<ObjectId> createObject(World::Impl& w, const std::vector<Vec2>& sites, co
     return r;
 }
 
-Status checkObject(const World::Impl& w, ObjectId id) {
-    if (id < 0 || id >= static_cast<ObjectId>(w.objects.size()) || !w.objects[id].alive)
-        return Status::error("object " + std::to_string(id) + " does not exist (destroyed already?)");
-    return Status::ok();
-}
-
 }  // namespace
 
 Result<ObjectId> World::createObjectBox(const Aabb& box, const ObjectDef& def) {
@@ -112,7 +106,7 @@ Result<ObjectId> World::createObjectPolygon(const Vec2* vertices, int vertexCoun
 
 Result<ObjectInfo> World::objectInfo(ObjectId id) const {
     Result<ObjectInfo> r;
-    r.status = checkObject(*impl_, id);
+    r.status = impl_->checkObject(id);
     if (!r.status) return r;
     const ParticleStore& p = impl_->particles;
     double mass = 0.0, cx = 0.0, cy = 0.0, vx = 0.0, vy = 0.0;
@@ -135,7 +129,7 @@ Result<ObjectInfo> World::objectInfo(ObjectId id) const {
 }
 
 Status World::destroyObject(ObjectId id) {
-    Status s = checkObject(*impl_, id);
+    Status s = impl_->checkObject(id);
     if (!s) return s;
     const ParticleStore& p = impl_->particles;
     std::vector<std::uint8_t> remove(p.position.size(), 0);
@@ -151,7 +145,7 @@ const ObjectId* World::objects() const { return impl_->particles.object.data(); 
 int World::springCount() const { return impl_->springs.size(); }
 
 Status World::objectRestShape(ObjectId id, std::vector<ParticleId>& ids, std::vector<Vec2>& restPositions) const {
-    Status s = checkObject(*impl_, id);
+    Status s = impl_->checkObject(id);
     if (!s) return s;
     ids.clear();
     restPositions.clear();

@@ -115,19 +115,25 @@ Status World::applyImpulse(int first, int count, Vec2 impulse) {
 
 namespace {
 
+// Calls fn(index) for every living particle of an existing object, through its record's handles.
+template <class Fn>
+void forEachObjectParticle(const World::Impl& w, ObjectId id, Fn&& fn) {
+    for (const ParticleId& pid : w.objects[static_cast<std::size_t>(id)].ids) {
+        const int i = w.particles.indexOf(pid);
+        if (i >= 0) fn(i);
+    }
+}
+
 // Mass of an object's living particles [kg], or 0 when it has none.
 double objectMass(const World::Impl& w, ObjectId id) {
     double mass = 0.0;
-    for (int i = 0; i < w.particles.size(); ++i)
-        if (w.particles.object[static_cast<std::size_t>(i)] == id)
-            mass += w.materials.mass[w.particles.material[static_cast<std::size_t>(i)]];
+    forEachObjectParticle(w, id, [&](int i) { mass += w.materials.mass[w.particles.material[static_cast<std::size_t>(i)]]; });
     return mass;
 }
 
 Status checkObjectAlive(const World::Impl& w, ObjectId id, const char* call) {
-    if (id >= 0 && id < static_cast<ObjectId>(w.objects.size()) && w.objects[static_cast<std::size_t>(id)].alive)
-        return Status::ok();
-    return Status::error(std::string(call) + ": object " + std::to_string(id) + " does not exist");
+    Status s = w.checkObject(id);
+    return s ? s : Status::error(std::string(call) + ": " + s.message());
 }
 
 }  // namespace
@@ -140,8 +146,7 @@ Status World::applyObjectForce(ObjectId id, Vec2 force) {
     const double mass = objectMass(w, id);
     if (mass <= 0.0) return Status::ok();
     const Vec2 a = static_cast<float>(1.0 / mass) * force;  // the same acceleration for every particle
-    for (int i = 0; i < w.particles.size(); ++i)
-        if (w.particles.object[static_cast<std::size_t>(i)] == id) w.pendingForces.push_back(Impl::PendingForce{w.particles.idAt(i), a});
+    forEachObjectParticle(w, id, [&](int i) { w.pendingForces.push_back(Impl::PendingForce{w.particles.idAt(i), a}); });
     return Status::ok();
 }
 
@@ -153,11 +158,10 @@ Status World::applyObjectImpulse(ObjectId id, Vec2 impulse) {
     const double mass = objectMass(w, id);
     if (mass <= 0.0) return Status::ok();
     const Vec2 dv = static_cast<float>(1.0 / mass) * impulse;
-    for (int i = 0; i < w.particles.size(); ++i)
-        if (w.particles.object[static_cast<std::size_t>(i)] == id) {
-            Vec2& v = w.particles.velocity[static_cast<std::size_t>(i)];
-            v = v + dv;
-        }
+    forEachObjectParticle(w, id, [&](int i) {
+        Vec2& v = w.particles.velocity[static_cast<std::size_t>(i)];
+        v = v + dv;
+    });
     return Status::ok();
 }
 

@@ -144,6 +144,8 @@ private:
     class Hooks;
     struct Shared;
     struct State;
+    /// Adds a fluid world with its hooks; returns its index.
+    int attach(std::unique_ptr<fluid::World> fluid);
     fluid::Status stepLockstep(float dt);
     void advanceBodies(float dt);  // applies the substep's impulses, then one b2World::Step(dt)
     int countInside(const fluid::World& fluid, float depth) const;
