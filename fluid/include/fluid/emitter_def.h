@@ -17,11 +17,13 @@ struct RegionDef {
     Vec2 center;         ///< the circle's centre, when kind == circle [m]
     float radius = 0.0f; ///< the circle's radius, when kind == circle [m]
 
+    /// A box region [m].
     static RegionDef makeBox(const Aabb& b) {
         RegionDef r;
         r.box = b;
         return r;
     }
+    /// A circle region of centre c and radius rad [m].
     static RegionDef makeCircle(Vec2 c, float rad) {
         RegionDef r;
         r.kind = Kind::circle;

@@ -25,6 +25,7 @@ namespace fluid {
 
 class World;
 
+/// The saved state of a World as bytes (see the file comment); World::saveSnapshot fills it.
 class Snapshot {
 public:
     /// An empty snapshot (size 0); World::restoreSnapshot refuses it.
