@@ -2,6 +2,7 @@
 find_package(box2d 2.4 REQUIRED)
 add_library(coupling
   src/coupled_world.cpp
+  src/solid_pieces.cpp
   src/fixture_contact.cpp
   src/body_impulses.cpp
   src/body_forces.cpp

@@ -36,6 +36,7 @@ add_test(NAME "step loop allocates nothing after warm-up" COMMAND fluid-allocati
 add_executable(coupling-tests
   main.cpp
   coupling/momentum_test.cpp
+  coupling/projection_coupling_test.cpp
   coupling/contact_test.cpp
   coupling/world_test.cpp
   coupling/springs_coupling_test.cpp

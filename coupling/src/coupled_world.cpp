@@ -41,6 +41,7 @@
 #include "collision_filter.h"
 #include "contact_log.h"
 #include "fixture_contact.h"
+#include "solid_pieces.h"
 
 namespace coupling {
 namespace {
@@ -126,6 +127,7 @@ public:
         const fluid::Vec2* x = access.positions();
         const fluid::MaterialId* material = access.materials();
         candidates_.clear();
+        projectionBodies_.clear();
         for (b2Body* body = owner_.world_->GetBodyList(); body; body = body->GetNext()) {
             const b2Transform now = body->GetTransform();
             const b2Transform next = predictedTransform(body, dt);
@@ -156,6 +158,7 @@ public:
         // Geometry is set in place, once the list no longer grows: a chain child's b2DistanceProxy
         // points into its own buffer, so a copied proxy would point at the old one.
         for (Candidate& cand : candidates_) cand.geometry.set(cand.fixture, cand.child, r);
+        if (access.wantsSolidAreas()) addSolidPieces(access);
         for (std::size_t k = 0; k < candidates_.size(); ++k) {
             const Candidate& cand = candidates_[k];
             const b2Filter filter = cand.geometry.fixture->GetFilterData();
@@ -195,6 +198,12 @@ public:
             const Candidate& cand = candidates_[static_cast<std::size_t>(sample.solid)];
             if (cand.slot < 0) continue;
             shared_.impulses.addPressure(cand.slot, -toBox2d(sample.impulse), toBox2d(x[sample.particle]));
+        }
+        // The coarse projection's pressure on the bodies' outlines (solved together with their motion).
+        for (const fluid::SolidOutline& piece : access.solidOutlines()) {
+            const int slot = slotOfProjectionBody(piece.body);
+            if (slot < 0) continue;
+            shared_.impulses.addPressure(slot, toBox2d(piece.impulse), toBox2d(piece.position));
         }
         for (const Candidate& cand : candidates_) {
             b2Body* body = cand.body;
@@ -347,6 +356,52 @@ private:
         int slot = -1;          // impulse slot (dynamic bodies only)
     };
 
+    // The areas of the candidates the fluid collides with, and the outlines of the dynamic ones, as
+    // pieces for the coarse projection, at the substep's predicted pose (where the particles'
+    // predicted positions meet them).
+    void addSolidPieces(fluid::SubstepAccess& access) {
+        const float step = 0.5f * access.spacing();
+        for (std::size_t k = 0; k < candidates_.size(); ++k) {
+            const Candidate& cand = candidates_[k];
+            if (!collidesWithAnyMaterial(cand.fixture->GetFilterData())) continue;
+            const b2Shape& shape = *cand.fixture->GetShape();
+            const int body = cand.slot >= 0 ? projectionBodyOf(access, cand) : -1;
+            areaPieces_.clear();
+            const float area = appendSolidPieces(shape, cand.next, step, areaPieces_);
+            for (const b2Vec2& p : areaPieces_) access.addSolidArea(toFluid(p), area, body);
+            if (body < 0) continue;
+            outlinePieces_.clear();
+            appendOutlinePieces(shape, cand.next, step, outlinePieces_);
+            for (const OutlinePiece& o : outlinePieces_)
+                access.addSolidOutline(toFluid(o.position), toFluid(o.normal), o.length, body);
+        }
+    }
+
+    int slotOfProjectionBody(int body) const {
+        for (const auto& entry : projectionBodies_)
+            if (entry.second == body) return entry.first;
+        return -1;
+    }
+
+    // The projection's index of a candidate's body, registering it on first use this substep.
+    int projectionBodyOf(fluid::SubstepAccess& access, const Candidate& cand) {
+        for (const auto& entry : projectionBodies_)
+            if (entry.first == cand.slot) return entry.second;
+        const b2Body* b = cand.body;
+        const float mass = b->GetMass();
+        const float inertia = b->GetInertia() - mass * b->GetLocalCenter().LengthSquared();
+        const b2Vec2 centre = b2Mul(cand.next, b->GetLocalCenter());
+        const int index = access.addMovableBody(toFluid(centre), mass, inertia);
+        projectionBodies_.emplace_back(cand.slot, index);
+        return index;
+    }
+
+    bool collidesWithAnyMaterial(const b2Filter& filter) const {
+        for (int m = 0; m < fluid_.materialCount(); ++m)
+            if (shouldCollide(fluid_.material(static_cast<fluid::MaterialId>(m)), filter)) return true;
+        return false;
+    }
+
     // A reporting particle that does not touch the child this substep but lies within half a spacing of
     // its surface (local end position `end`): keeps a contact of the previous step alive.
     void recordNear(const Candidate& cand, int i, const b2Vec2& end, float r, float spacing) {
@@ -375,6 +430,9 @@ private:
     FixtureGeometry geometry_;  // pushOutOverlaps' scratch
     std::vector<Candidate> candidates_;
     std::vector<int> near_;
+    std::vector<b2Vec2> areaPieces_;           // addSolidPieces' scratch
+    std::vector<OutlinePiece> outlinePieces_;  // addSolidPieces' scratch
+    std::vector<std::pair<int, int>> projectionBodies_;  // this substep: impulse slot -> projection body
 };
 
 struct CoupledWorld::State {

@@ -66,6 +66,10 @@ void FixtureGeometry::set(b2Fixture* f, int childIndex, float particleRadius) {
     child = childIndex;
     const b2Shape* shape = f->GetShape();
     proxy.Set(shape, childIndex);
+    // Polygons, edges and chains carry Box2D's skin (b2_polygonRadius, 1 cm), the margin at which
+    // bodies touch each other; the fluid wets the shape itself, so that a floating box displaces its
+    // own area (with the skin, a 0.4 m x 0.16 m crate floated as if 2 cm wider and taller: 1 cm high).
+    if (shape->GetType() != b2Shape::e_circle) proxy.m_radius = 0.0f;
     b2Transform identity;
     identity.SetIdentity();
     shape->ComputeAABB(&localBox, identity, childIndex);

@@ -14,7 +14,7 @@ namespace coupling {
 struct FixtureGeometry {
     b2Fixture* fixture = nullptr;
     int child = 0;
-    b2DistanceProxy proxy;     ///< the child shape (polygon skin or circle radius included)
+    b2DistanceProxy proxy;     ///< the child shape: a circle with its radius; polygons, edges and chains without Box2D's skin
     b2AABB localBox;           ///< the child's local AABB, grown by the particle radius
     b2Vec2 localCentroid;      ///< a point inside solid shapes (polygon centroid, circle centre)
     float extent = 0.0f;       ///< radius of a disc about localCentroid that holds the shape [m]

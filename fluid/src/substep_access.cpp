@@ -1,5 +1,8 @@
 // SubstepAccess: what a solid collider may read and change of the particles during a substep.
 #include "fluid/solid_hooks.h"
+
+#include <cmath>
+
 #include "fluid/world.h"
 #include "world_impl.h"
 
@@ -35,6 +38,30 @@ void SubstepAccess::addBoundarySample(int particle, Vec2 normal, float distance,
                                                   w.particles.position[static_cast<std::size_t>(particle)], solid,
                                                   Vec2{}, surfaceVelocity, friction, 0.0f});
 }
+
+bool SubstepAccess::wantsSolidAreas() const { return world_.impl().def.solver.coarseProjection; }
+
+void SubstepAccess::addSolidArea(Vec2 position, float area, int body) {
+    ProjectionSolids& solids = world_.impl().solids;
+    if (body >= static_cast<int>(solids.bodies.size())) body = -1;
+    solids.areas.push_back(SolidArea{position, area, body < 0 ? -1 : body});
+}
+
+int SubstepAccess::addMovableBody(Vec2 centre, float mass, float inertia) {
+    const bool valid = isFinite(centre) && std::isfinite(mass) && std::isfinite(inertia) && mass > 0.0f && inertia > 0.0f;
+    if (!valid) return -1;
+    std::vector<MovableBody>& bodies = world_.impl().solids.bodies;
+    bodies.push_back(MovableBody{centre, mass, inertia});
+    return static_cast<int>(bodies.size()) - 1;
+}
+
+void SubstepAccess::addSolidOutline(Vec2 position, Vec2 normal, float length, int body) {
+    ProjectionSolids& solids = world_.impl().solids;
+    if (body < 0 || body >= static_cast<int>(solids.bodies.size())) return;
+    solids.outlines.push_back(SolidOutline{position, normal, length, body, Vec2{}});
+}
+
+const std::vector<SolidOutline>& SubstepAccess::solidOutlines() const { return world_.impl().solids.outlines; }
 
 void SubstepAccess::destroyLater(int particle) {
     World::Impl& w = world_.impl();

@@ -63,7 +63,7 @@ void runRelaxation(World::Impl& w, PassContext& ctx) {
     for (int k = 0; k < w.def.solver.relaxationIterations; ++k) relaxDoubleDensity(ctx, w.relaxationScratch);
 }
 void runProjection(World::Impl& w, PassContext& ctx) {
-    w.coarseProjection.apply(ctx, w.def.solver.targetDensityError);
+    w.coarseProjection.apply(ctx, w.def.solver.targetDensityError, w.solids);
 }
 void runSolids(World::Impl& w, PassContext& ctx);
 void runContainer(World::Impl&, PassContext& ctx) { collideContainer(ctx); }
@@ -155,6 +155,7 @@ void runSolids(World::Impl& w, PassContext& ctx) {
 // Boundaries pass: container walls, then the hooks' solids, grouped by particle for the relaxation.
 void runBoundaries(World::Impl& w, PassContext& ctx) {
     w.boundaries.clear();
+    w.solids.clear();
     const float reach = w.boundaryKernel.reach();
     if (w.def.container.enabled) {
         // Room for every particle that can lie within reach of a wall (twice: corners), so that the
@@ -460,6 +461,7 @@ Status stepFrame(World& self, World::Impl& w, float dt, SolidHooks* hooks, int f
     int dropped = 0;
     for (int sub = 0; sub < plan.substeps; ++sub) {
         w.boundaries.clear();
+        w.solids.clear();
         PassContext ctx{w.particles, w.grid,    w.materials,     w.def,
                         plan.dt,     w.radius,  w.spacing,       &w.boundaries,
                         &w.boundaryKernel, w.springScale, plan.maxSpringStiffness,

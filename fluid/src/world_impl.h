@@ -75,6 +75,7 @@ struct World::Impl {
     std::vector<ObjectRecord> objects;
     BoundaryKernel boundaryKernel;
     BoundarySamples boundaries;
+    ProjectionSolids solids;  // this substep's solid pieces for the coarse projection
     SolidHooks* hooks = nullptr;  // set for the duration of a step(dt, hooks) call
     World* self = nullptr;        // the World this is the state of
 

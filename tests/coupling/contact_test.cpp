@@ -198,3 +198,28 @@ TEST_CASE("fluid spawned over a body: deep particles go, the rest settle without
     // the 72 m/s speed cap.
     CHECK(fastest < 20.0f);
 }
+
+TEST_CASE("the fluid wets a polygon's own outline, not Box2D's 1 cm skin around it", "[coupling][contact]") {
+    // Box2D keeps polygons b2_polygonRadius apart; counted as part of the body, the skin made a
+    // 0.4 m x 0.16 m crate displace a shape 2 cm wider and taller and float 1 cm high.
+    const float s = 0.02f;
+    testing::CoupledScene scene = testing::makeCoupled(s, b2Vec2(0.0f, -9.81f));
+    testing::addTank(*scene.box2d, 1.0f, 1.0f);
+    REQUIRE(scene.fluid().fillBox(fluid::Aabb{{0.0f, 0.0f}, {1.0f, 0.3f}}, fluid::FillDef{}));
+    // A static slab held in the water: its bottom face at 0.15 m, with water below it and beside it.
+    b2Body* slab = testing::addBox(*scene.box2d, b2Vec2(0.5f, 0.25f), 0.2f, 0.1f, 0.0f, b2_staticBody);
+    for (int k = 0; k < 120; ++k) REQUIRE(scene.coupled->step(1.0f / 60.0f));
+    // The closest particle centres under the slab's middle: half a spacing from its face (a fluid
+    // particle's radius), not half a spacing plus the skin.
+    float gap = 1.0f;
+    const fluid::World& w = scene.fluid();
+    for (int i = 0; i < w.particleCount(); ++i) {
+        const fluid::Vec2 p = w.positions()[i];
+        if (std::fabs(p.x - 0.5f) < 0.1f && p.y < 0.15f) gap = std::min(gap, 0.15f - p.y);
+    }
+    INFO("closest particle centre under the slab: " << gap << " m from its face (spacing " << s << " m, skin "
+                                                    << b2_polygonRadius << " m)");
+    CHECK(gap < 0.5f * s + 0.25f * b2_polygonRadius);
+    CHECK(gap > 0.25f * s);
+    (void)slab;
+}

@@ -30,6 +30,37 @@ struct BoundarySample {
     float push = 0.0f;         ///< normal displacement the surface gave the particle this substep [m]
 };
 
+/// A piece of a solid's area, for the coarse projection (SolverDef::coarseProjection): the projection
+/// takes it out of the space the fluid may fill, so that its long-range pressure flows around solids
+/// (no flux into them) and a body moving into the fluid compresses it.
+struct SolidArea {
+    Vec2 position;      ///< centre of the piece [m]
+    float area = 0.0f;  ///< [m^2]
+    int body = -1;      ///< index from SubstepAccess::addMovableBody; -1 = a solid that does not yield
+                        ///< (static, kinematic): it takes up momentum, like a container wall
+};
+
+/// A body free to move, for the coarse projection: its motion and the projection's pressure are solved
+/// together (Batty et al. 2007's coupled pressure solve, here with the body's outline pieces), so the
+/// pressure that pushes the fluid a body displaces out of its way does not also throw the body back:
+/// the body yields by its mass and the fluid by its own.
+struct MovableBody {
+    Vec2 centre;          ///< centre of mass [m]
+    float mass = 0.0f;    ///< [kg]
+    float inertia = 0.0f; ///< rotational inertia about the centre of mass [kg m^2]
+};
+
+/// A piece of a movable body's outline, for the coarse projection: the projection returns the impulse
+/// its pressure gives the piece, so a body floats by the whole pressure (the relaxation's share
+/// arrives through the BoundarySamples).
+struct SolidOutline {
+    Vec2 position;        ///< a point on the surface [m]
+    Vec2 normal;          ///< unit normal out of the solid [-]
+    float length = 0.0f;  ///< surface length it stands for [m]
+    int body = -1;        ///< index returned by SubstepAccess::addMovableBody
+    Vec2 impulse;         ///< impulse of the projection's pressure on the piece this substep [N s]
+};
+
 /// Mutable access to the particles during one substep, for a collider. Indices are valid only within
 /// the substep (the grid reorders particles at every substep).
 class SubstepAccess {
@@ -61,6 +92,20 @@ public:
     /// Adds a solid surface near a particle (see BoundarySample); only during sampleBoundaries.
     void addBoundarySample(int particle, Vec2 normal, float distance, int solid, Vec2 surfaceVelocity,
                            float friction);
+    /// True when this substep's coarse projection takes solids (addSolidArea, addSolidOutline); a
+    /// collider need not rasterize its solids otherwise.
+    bool wantsSolidAreas() const;
+    /// Adds a piece of a solid's area (see SolidArea); only during sampleBoundaries. Pieces a few per
+    /// spacing^2 or finer keep the projection's view of a moving body smooth.
+    void addSolidArea(Vec2 position, float area, int body);
+    /// Adds a movable body (see MovableBody) and returns its index for addSolidOutline; only during
+    /// sampleBoundaries. Mass and inertia must be positive and finite (else the body is left out: -1).
+    int addMovableBody(Vec2 centre, float mass, float inertia);
+    /// Adds a piece of a movable body's outline (see SolidOutline); only during sampleBoundaries.
+    void addSolidOutline(Vec2 position, Vec2 normal, float length, int body);
+    /// The outline pieces of this substep, with the projection's impulses once it has run (from the
+    /// solids pass on).
+    const std::vector<SolidOutline>& solidOutlines() const;
     /// Asks for particle i to be destroyed at the end of this substep (a collider's policy for
     /// particles found deep inside a solid, where no push-out would give them room).
     void destroyLater(int particle);

@@ -16,8 +16,17 @@
 namespace fluid {
 namespace {
 
-// A cell with less than this share of its rest count is empty: phi = 0 there (free surface).
+// A cell with less than this share of its open part's rest count is empty: phi = 0 there (free
+// surface). A cell less open than kMinOpen (mostly solid) carries no pressure and passes no flux.
 constexpr float kFilled = 0.5f;
+constexpr float kMinOpen = 0.5f;
+// The free surface between a fluid and an air cell lies where the cloud-in-cell count crosses
+// kFilled (a flat surface through a cell centre gives it exactly half its count); phi = 0 there
+// (ghost fluid, Gibou et al. 2002; Enright et al. 2003), at least kMinTheta of the way to the air
+// cell's centre so that a surface just above a centre does not make the solve stiff.
+constexpr float kMinTheta = 0.25f;
+// Cell kinds.
+constexpr unsigned char kAir = 0, kFluid = 1, kSolid = 2;
 // Empty cells around the particles when there is no container, so that the free surface surrounds them.
 constexpr int kMargin = 2;
 // Cell size in interaction radii. Measured on pool_at_rest at 50k particles, 4 substeps: 1 h left 2.5%
@@ -113,10 +122,13 @@ bool CoarseProjection::layout(const PassContext& ctx) {
     closed_ = closed;
     const std::size_t cells = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
     count_.assign(cells, 0.0f);
-    fluid_.assign(cells, 0);
+    solid_.assign(cells, 0.0f);
+    kind_.assign(cells, kAir);
     if (!same) phi_.assign(cells, 0.0f);
     gradX_.resize(static_cast<std::size_t>(nx + 1) * static_cast<std::size_t>(ny));
     gradY_.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny + 1));
+    scaleX_.resize(gradX_.size());
+    scaleY_.resize(gradY_.size());
     rhs_.resize(cells);
     r_.resize(cells);
     p_.resize(cells);
@@ -124,78 +136,131 @@ bool CoarseProjection::layout(const PassContext& ctx) {
     return true;
 }
 
-void CoarseProjection::countParticles(const PassContext& ctx, float slack) {
+bool CoarseProjection::insideGrid(Vec2 p) const {
+    const float u = (p.x - origin_.x) / cellX_, v = (p.y - origin_.y) / cellY_;
+    return u >= 0.0f && u <= static_cast<float>(nx_) && v >= 0.0f && v <= static_cast<float>(ny_);
+}
+
+void CoarseProjection::countParticles(const PassContext& ctx, float slack, const std::vector<SolidArea>& solids) {
     const ParticleStore& p = ctx.particles;
     const float restCount = cellX_ * cellY_ / (ctx.spacing * ctx.spacing);
     const float weight = 1.0f / restCount;
     const float sx = 1.0f / cellX_, sy = 1.0f / cellY_;
-    for (const Vec2& x : p.position) {
+    auto deposit = [&](std::vector<float>& count, Vec2 x, float w) {
         // Cell centres sit at i + 1/2; weights beyond an edge fold back into the edge cell (a wall
         // reflects the count).
         const Stencil a = stencil((x.x - origin_.x) * sx - 0.5f, nx_), b = stencil((x.y - origin_.y) * sy - 0.5f, ny_);
-        float* row0 = count_.data() + static_cast<std::size_t>(b.lo) * static_cast<std::size_t>(nx_);
-        float* row1 = count_.data() + static_cast<std::size_t>(b.hi) * static_cast<std::size_t>(nx_);
-        const float w0 = weight * (1.0f - b.w), w1 = weight * b.w;
+        float* row0 = count.data() + static_cast<std::size_t>(b.lo) * static_cast<std::size_t>(nx_);
+        float* row1 = count.data() + static_cast<std::size_t>(b.hi) * static_cast<std::size_t>(nx_);
+        const float w0 = w * (1.0f - b.w), w1 = w * b.w;
         row0[a.lo] += w0 * (1.0f - a.w);
         row0[a.hi] += w0 * a.w;
         row1[a.lo] += w1 * (1.0f - a.w);
         row1[a.hi] += w1 * a.w;
-    }
+    };
+    for (const Vec2& x : p.position) deposit(count_, x, weight);
+    // Solids: the share of each cell they cover is space the fluid cannot fill (pieces outside the
+    // grid, a wall beyond the container, are not folded back in).
+    anySolid_ = anchored_ = false;
+    const float perArea = 1.0f / (cellX_ * cellY_);
+    for (const SolidArea& a : solids)
+        if (insideGrid(a.position)) {
+            deposit(solid_, a.position, a.area * perArea);
+            anySolid_ = true;
+            anchored_ = anchored_ || a.body < 0;
+        }
+    // A cell is fluid when particles fill at least half of its open part, solid when almost nothing
+    // of it is open (no pressure, no flux), air otherwise (phi = 0: the free surface).
     for (std::size_t c = 0; c < count_.size(); ++c) {
-        fluid_[c] = count_[c] >= kFilled ? 1 : 0;
-        if (!fluid_[c]) phi_[c] = 0.0f;
+        const float open = 1.0f - solid_[c];
+        if (open < kMinOpen) kind_[c] = kSolid;
+        else kind_[c] = count_[c] >= kFilled * open ? kFluid : kAir;
+        if (kind_[c] != kFluid) phi_[c] = 0.0f;
     }
     // Compression beyond the slack is pushed out everywhere; expansion beyond it is drawn in only in
-    // cells whose four neighbours hold fluid too (a cell at the surface is short of particles because
-    // it is partly empty). One-sided everywhere, the counts' noise would only ever push: a settling
-    // pool's centre of mass rose 5 mm (3% of its potential energy) in its first 20 frames.
+    // cells whose four neighbours hold fluid or solid (a cell at the surface is short of particles
+    // because it is partly empty). One-sided everywhere, the counts' noise would only ever push: a
+    // settling pool's centre of mass rose 5 mm (3% of its potential energy) in its first 20 frames.
     for (int y = 0; y < ny_; ++y)
         for (int x = 0; x < nx_; ++x) {
             const int c = cellOf(x, y);
-            const float excess = count_[c] - 1.0f;
+            const float excess = count_[c] + solid_[c] - 1.0f;
             float r = std::max(excess - slack, 0.0f);
-            if (fluid_[c] && excess < -slack) {
+            if (kind_[c] == kFluid && excess < -slack && solid_[c] == 0.0f) {
                 auto full = [&](int i, int j) {
                     if (i < 0 || i >= nx_ || j < 0 || j >= ny_) return closed_;
-                    return fluid_[cellOf(i, j)] != 0;
+                    return kind_[cellOf(i, j)] == kFluid && solid_[cellOf(i, j)] == 0.0f;
                 };
                 if (full(x - 1, y) && full(x + 1, y) && full(x, y - 1) && full(x, y + 1)) r = excess + slack;
             }
-            rhs_[c] = fluid_[c] ? r : 0.0f;
+            rhs_[c] = kind_[c] == kFluid ? r : 0.0f;
         }
+    // Gradient scale of every face: 0 into a solid cell or through a closed edge, 1 between fluid
+    // cells, 1/theta between a fluid and an air cell (phi = 0 at the surface, theta of the way across).
+    auto scale = [&](int a, int b) {
+        const unsigned char ka = kind_[a], kb = kind_[b];
+        if (ka == kSolid || kb == kSolid) return 0.0f;
+        if (ka == kb) return ka == kFluid ? 1.0f : 0.0f;
+        const int f = ka == kFluid ? a : b, e = ka == kFluid ? b : a;
+        const float cf = count_[f] + solid_[f], ce = count_[e] + solid_[e];
+        const float theta = cf > ce ? (cf - kFilled) / (cf - ce) : 1.0f;
+        return 1.0f / std::clamp(theta, kMinTheta, 1.0f);
+    };
+    for (int y = 0; y < ny_; ++y)
+        for (int x = 0; x <= nx_; ++x) {
+            float g;
+            if (x > 0 && x < nx_) g = scale(cellOf(x - 1, y), cellOf(x, y));
+            else g = closed_ ? 0.0f : 1.0f;
+            scaleX_[static_cast<std::size_t>(y) * (nx_ + 1) + x] = g;
+        }
+    for (int y = 0; y <= ny_; ++y)
+        for (int x = 0; x < nx_; ++x) {
+            float g;
+            if (y > 0 && y < ny_) g = scale(cellOf(x, y - 1), cellOf(x, y));
+            else g = closed_ ? 0.0f : 1.0f;
+            scaleY_[static_cast<std::size_t>(y) * nx_ + x] = g;
+        }
+}
+
+float CoarseProjection::openFace(int a, int b) const {
+    if (!anySolid_) return 1.0f;
+    return std::clamp(1.0f - 0.5f * (solid_[a] + solid_[b]), 0.0f, 1.0f);
 }
 
 void CoarseProjection::solve() {
     const float wx = 1.0f / (cellX_ * cellX_), wy = 1.0f / (cellY_ * cellY_);
-    // A = -laplacian over the unknown cells: phi = 0 in empty cells and (open grid) beyond the edges;
-    // no flux through the edges of a closed grid. A tiny diagonal keeps a pocket without free surface
-    // solvable (its uniform compression then moves nothing).
+    // A = -laplacian over the fluid cells, each face weighted by its open share (Batty et al. 2007's
+    // fractions, so a body's partial cells pass less): phi = 0 in air cells and (open grid) beyond
+    // the edges; no flux into solid cells or through the edges of a closed grid. A tiny diagonal keeps
+    // a pocket without free surface solvable (its uniform compression then moves nothing).
     const float regular = 1e-6f * (wx + wy);
     auto multiply = [&](const std::vector<float>& v, std::vector<float>& out) {
         for (int y = 0; y < ny_; ++y) {
             for (int x = 0; x < nx_; ++x) {
                 const int c = cellOf(x, y);
-                if (!fluid_[c]) {
+                if (kind_[c] != kFluid) {
                     out[c] = 0.0f;
                     continue;
                 }
                 const float vc = v[c];
                 float sum = regular * vc;
-                auto side = [&](int nxi, int nyi, float w) {
-                    if (nxi < 0 || nxi >= nx_ || nyi < 0 || nyi >= ny_) {
-                        if (!closed_) sum += w * vc;
-                        return;
-                    }
-                    const int n = cellOf(nxi, nyi);
-                    sum += w * (vc - (fluid_[n] ? v[n] : 0.0f));
+                // A face's flux: its gradient scale (ghost-fluid surface, no flux into solids) times
+                // its open share; phi = 0 in air cells and beyond the edges of an open grid.
+                auto side = [&](int n, float w, float scale) {
+                    if (scale == 0.0f) return;
+                    const float open = n < 0 ? (anySolid_ ? 1.0f - solid_[c] : 1.0f) : openFace(c, n);
+                    sum += w * (scale * open) * (vc - (n >= 0 && kind_[n] == kFluid ? v[n] : 0.0f));
                 };
-                side(x - 1, y, wx);
-                side(x + 1, y, wx);
-                side(x, y - 1, wy);
-                side(x, y + 1, wy);
+                const std::size_t fx = static_cast<std::size_t>(y) * (nx_ + 1) + x;
+                const std::size_t fy = static_cast<std::size_t>(y) * nx_ + x;
+                side(x > 0 ? c - 1 : -1, wx, scaleX_[fx]);
+                side(x + 1 < nx_ ? c + 1 : -1, wx, scaleX_[fx + 1]);
+                side(y > 0 ? c - nx_ : -1, wy, scaleY_[fy]);
+                side(y + 1 < ny_ ? c + nx_ : -1, wy, scaleY_[fy + nx_]);
                 out[c] = sum;
             }
         }
+        if (!pieces_.empty()) addBodyTerm(v, out);
     };
     auto dotOf = [&](const std::vector<float>& a, const std::vector<float>& b) {
         double s = 0.0;
@@ -204,7 +269,7 @@ void CoarseProjection::solve() {
     };
     multiply(phi_, ap_);
     for (std::size_t c = 0; c < r_.size(); ++c) {
-        r_[c] = fluid_[c] ? rhs_[c] - ap_[c] : 0.0f;
+        r_[c] = kind_[c] == kFluid ? rhs_[c] - ap_[c] : 0.0f;
         p_[c] = r_[c];
     }
     const double bNorm = std::sqrt(dotOf(rhs_, rhs_));
@@ -229,23 +294,102 @@ void CoarseProjection::solve() {
     }
 }
 
-void CoarseProjection::displace(PassContext& ctx) {
-    auto phiAt = [&](int x, int y) { return fluid_[cellOf(x, y)] ? phi_[cellOf(x, y)] : 0.0f; };
-    // Face displacements d = -grad phi (x faces: nx+1 per row; y faces: ny+1 per column); none through
-    // the edges of a closed grid.
+bool CoarseProjection::sampleWeights(Vec2 p, int cells[4], float weights[4], Vec2& centroid) const {
+    for (int k = 0; k < 4; ++k) {
+        cells[k] = -1;
+        weights[k] = 0.0f;
+    }
+    if (!insideGrid(p)) return false;
+    const Stencil a = stencil((p.x - origin_.x) / cellX_ - 0.5f, nx_);
+    const Stencil b = stencil((p.y - origin_.y) / cellY_ - 0.5f, ny_);
+    const int xs[4] = {a.lo, a.hi, a.lo, a.hi}, ys[4] = {b.lo, b.lo, b.hi, b.hi};
+    const float ws[4] = {(1.0f - a.w) * (1.0f - b.w), a.w * (1.0f - b.w), (1.0f - a.w) * b.w, a.w * b.w};
+    float total = 0.0f;
+    Vec2 sum{};
+    for (int k = 0; k < 4; ++k) {
+        const int c = cellOf(xs[k], ys[k]);
+        if (kind_[c] == kSolid || ws[k] == 0.0f) continue;
+        total += ws[k];
+        sum = sum + ws[k] * Vec2{(static_cast<float>(xs[k]) + 0.5f) * cellX_, (static_cast<float>(ys[k]) + 0.5f) * cellY_};
+        if (kind_[c] == kFluid) {
+            cells[k] = c;
+            weights[k] = ws[k];
+        }
+    }
+    if (!(total > 0.0f)) return false;
+    for (int k = 0; k < 4; ++k) weights[k] /= total;
+    centroid = origin_ + (1.0f / total) * sum;
+    return true;
+}
+
+void CoarseProjection::prepareBodies(const ProjectionSolids& solids, float density) {
+    pieces_.clear();
+    bodyTerms_.clear();
+    if (solids.bodies.empty() || solids.outlines.empty()) return;
+    const float cellArea = cellX_ * cellY_;
+    for (const MovableBody& b : solids.bodies)
+        bodyTerms_.push_back(BodyTerm{density * cellArea / b.mass, density * cellArea / b.inertia});
+    for (const SolidOutline& o : solids.outlines) {
+        // phi at the surface point, bilinear over the cells that are not solid. (Extrapolating along
+        // the normal from samples further out, or sampling half a cell out, floated the crates of
+        // floating_crates worse: measured in docs/solver.md.)
+        PieceStencil ps{};
+        Vec2 centroid;
+        sampleWeights(o.position, ps.cell, ps.weight, centroid);
+        const MovableBody& body = solids.bodies[static_cast<std::size_t>(o.body)];
+        const Vec2 r = o.position - body.centre;
+        ps.linear = (o.length / cellArea) * o.normal;
+        ps.angular = (r.x * o.normal.y - r.y * o.normal.x) * o.length / cellArea;
+        ps.body = o.body;
+        pieces_.push_back(ps);
+    }
+}
+
+void CoarseProjection::addBodyTerm(const std::vector<float>& v, std::vector<float>& out) const {
+    // J^T v: the force-like moment of v on each body; M^-1 of it (times rho A_cell) is how far v's
+    // pressure moves the body; J of that is the solid share it moves out of each cell.
+    bodyScratch_.assign(3 * bodyTerms_.size(), 0.0f);
+    for (const PieceStencil& ps : pieces_) {
+        float g = 0.0f;
+        for (int k = 0; k < PieceStencil::kSize; ++k)
+            if (ps.cell[k] >= 0) g += ps.weight[k] * v[static_cast<std::size_t>(ps.cell[k])];
+        float* y = &bodyScratch_[3 * static_cast<std::size_t>(ps.body)];
+        y[0] += g * ps.linear.x;
+        y[1] += g * ps.linear.y;
+        y[2] += g * ps.angular;
+    }
+    for (std::size_t b = 0; b < bodyTerms_.size(); ++b) {
+        bodyScratch_[3 * b] *= bodyTerms_[b].inverseMass;
+        bodyScratch_[3 * b + 1] *= bodyTerms_[b].inverseMass;
+        bodyScratch_[3 * b + 2] *= bodyTerms_[b].inverseInertia;
+    }
+    for (const PieceStencil& ps : pieces_) {
+        const float* z = &bodyScratch_[3 * static_cast<std::size_t>(ps.body)];
+        const float flux = ps.linear.x * z[0] + ps.linear.y * z[1] + ps.angular * z[2];
+        for (int k = 0; k < PieceStencil::kSize; ++k)
+            if (ps.cell[k] >= 0) out[static_cast<std::size_t>(ps.cell[k])] += ps.weight[k] * flux;
+    }
+}
+
+void CoarseProjection::displace(PassContext& ctx, ProjectionSolids& solids, double fluidMass, float density) {
+    auto phiAt = [&](int x, int y) { return kind_[cellOf(x, y)] == kFluid ? phi_[cellOf(x, y)] : 0.0f; };
+    // Face displacements d = -grad phi (x faces: nx+1 per row; y faces: ny+1 per column), with each
+    // face's gradient scale (none through a closed edge or into a solid cell; the ghost-fluid surface).
     for (int y = 0; y < ny_; ++y)
         for (int x = 0; x <= nx_; ++x) {
-            float d = 0.0f;
+            const std::size_t f = static_cast<std::size_t>(y) * (nx_ + 1) + x;
+            float d;
             if (x > 0 && x < nx_) d = -(phiAt(x, y) - phiAt(x - 1, y)) / cellX_;
-            else if (!closed_) d = x == 0 ? -phiAt(0, y) / cellX_ : phiAt(nx_ - 1, y) / cellX_;
-            gradX_[static_cast<std::size_t>(y) * (nx_ + 1) + x] = d;
+            else d = x == 0 ? -phiAt(0, y) / cellX_ : phiAt(nx_ - 1, y) / cellX_;
+            gradX_[f] = scaleX_[f] * d;
         }
     for (int y = 0; y <= ny_; ++y)
         for (int x = 0; x < nx_; ++x) {
-            float d = 0.0f;
+            const std::size_t f = static_cast<std::size_t>(y) * nx_ + x;
+            float d;
             if (y > 0 && y < ny_) d = -(phiAt(x, y) - phiAt(x, y - 1)) / cellY_;
-            else if (!closed_) d = y == 0 ? -phiAt(x, 0) / cellY_ : phiAt(x, ny_ - 1) / cellY_;
-            gradY_[static_cast<std::size_t>(y) * nx_ + x] = d;
+            else d = y == 0 ? -phiAt(x, 0) / cellY_ : phiAt(x, ny_ - 1) / cellY_;
+            gradY_[f] = scaleY_[f] * d;
         }
     const int n = ctx.particles.size();
     const float sx = 1.0f / cellX_, sy = 1.0f / cellY_;
@@ -258,43 +402,67 @@ void CoarseProjection::displace(PassContext& ctx) {
         if (len2 > maxStep * maxStep) d = (maxStep / std::sqrt(len2)) * d;
         return d;
     };
+    // The pressure on a body's outline, P = rho kRelaxation phi / dt^2 (the pressure whose gradient
+    // gives fluid of density rho the projection's displacement over dt), read with the stencils the
+    // coupled solve used.
+    Vec2 bodies{};
+    for (std::size_t k = 0; k < pieces_.size(); ++k) {
+        const PieceStencil& ps = pieces_[k];
+        // A free-surface fluid pushes and does not pull: where the two-sided solve drew fluid into
+        // an under-full region (phi < 0), a body gets nothing (it then yields less than the solve
+        // allowed for, which only leaves some of the expansion to the next substep).
+        float phi = 0.0f;
+        for (int j = 0; j < PieceStencil::kSize; ++j)
+            if (ps.cell[j] >= 0) phi += ps.weight[j] * std::max(phi_[static_cast<std::size_t>(ps.cell[j])], 0.0f);
+        SolidOutline& o = solids.outlines[k];
+        o.impulse = (-density * kRelaxation * phi * o.length / ctx.dt) * o.normal;
+        bodies = bodies + o.impulse;
+    }
     Vec2* positions = ctx.particles.position.data();
-    if (closed_) {
+    if (closed_ || anchored_) {
         forEachParticleRange(*ctx.tasks, n, [&](int begin, int end) {
             for (int i = begin; i < end; ++i) positions[i] = positions[i] + displacement(positions[i]);
         });
         return;
     }
-    // Without walls nothing can take up momentum: remove the moves' mass-weighted mean, which the
-    // discrete free surface (phi = 0 at the centres of the empty cells, not at the particles) leaves.
+    // Without walls or solids that do not yield, nothing can take up momentum: remove the mass-weighted
+    // mean of the fluid's moves and the bodies' impulses, which the discrete free surface (phi = 0 at
+    // the centres of the empty cells, not at the particles) leaves.
     step_.resize(static_cast<std::size_t>(n));
     Vec2* step = step_.data();
     forEachParticleRange(*ctx.tasks, n, [&](int begin, int end) {
         for (int i = begin; i < end; ++i) step[i] = displacement(positions[i]);
     });
-    double mx = 0.0, my = 0.0, mass = 0.0;
+    double mx = double(bodies.x) * ctx.dt, my = double(bodies.y) * ctx.dt;
     for (int i = 0; i < n; ++i) {
         const double m = ctx.materials.mass[ctx.particles.material[static_cast<std::size_t>(i)]];
         mx += m * step[i].x;
         my += m * step[i].y;
-        mass += m;
     }
-    const Vec2 mean{static_cast<float>(mx / mass), static_cast<float>(my / mass)};
+    const Vec2 mean{static_cast<float>(mx / fluidMass), static_cast<float>(my / fluidMass)};
     forEachParticleRange(*ctx.tasks, n, [&](int begin, int end) {
         for (int i = begin; i < end; ++i) positions[i] = positions[i] + (step[i] - mean);
     });
 }
 
-void CoarseProjection::apply(PassContext& ctx, float slack) {
+void CoarseProjection::apply(PassContext& ctx, float slack, ProjectionSolids& solids) {
+    for (SolidOutline& o : solids.outlines) o.impulse = Vec2{};
     if (ctx.particles.size() == 0) return;
     if (!layout(ctx)) {
         nx_ = ny_ = 0;
         phi_.clear();
         return;
     }
-    countParticles(ctx, slack);
+    countParticles(ctx, slack, solids.areas);
+    // The fluid's mean mass per area, for the pressure on bodies and the momentum balance.
+    double fluidMass = 0.0;
+    if (!solids.outlines.empty() || !closed_)
+        for (int i = 0; i < ctx.particles.size(); ++i)
+            fluidMass += ctx.materials.mass[ctx.particles.material[static_cast<std::size_t>(i)]];
+    const float density = static_cast<float>(fluidMass / (double(ctx.particles.size()) * ctx.spacing * ctx.spacing));
+    prepareBodies(solids, density);
     solve();
-    displace(ctx);
+    displace(ctx, solids, fluidMass, density);
     dt_ = ctx.dt;
 }
 

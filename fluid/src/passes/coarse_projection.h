@@ -21,15 +21,31 @@
 #include <vector>
 
 #include "fluid/math.h"
+#include "fluid/solid_hooks.h"
 #include "pass_context.h"
 
 namespace fluid {
 
+/// The solids one substep's projection takes into account (from SolidHooks::sampleBoundaries).
+struct ProjectionSolids {
+    std::vector<SolidArea> areas;        ///< every solid's area: space the fluid cannot fill
+    std::vector<MovableBody> bodies;     ///< bodies that yield to the pressure
+    std::vector<SolidOutline> outlines;  ///< their outlines: where the pressure acts on them
+    void clear() {
+        areas.clear();
+        bodies.clear();
+        outlines.clear();
+    }
+};
+
 class CoarseProjection {
 public:
     /// Moves ctx.particles' positions by the coarse displacement that removes every cell's compression
-    /// beyond `slack` (a fraction of the rest count: what is left to the relaxation).
-    void apply(PassContext& ctx, float slack);
+    /// beyond `slack` (a fraction of the rest count: what is left to the relaxation). Solid areas take
+    /// their share of each cell out of the space the fluid may fill; cells almost all solid carry no
+    /// pressure and nothing flows through them. Each outline piece receives the impulse of the
+    /// pressure at it (buoyancy, and the push of fluid a body displaces).
+    void apply(PassContext& ctx, float slack, ProjectionSolids& solids);
 
     /// The projection's share of the pressure at a position, as the Clavet pressure [m/s^2] that would
     /// displace a particle as far (for World::computePressures); 0 before the first substep.
@@ -57,9 +73,22 @@ private:
     }
     /// Places the grid over the container or the particles; false when it would be too large.
     bool layout(const PassContext& ctx);
-    void countParticles(const PassContext& ctx, float slack);
+    void countParticles(const PassContext& ctx, float slack, const std::vector<SolidArea>& solids);
+    /// The outline pieces' stencils and the bodies' inverse masses, for the coupled solve.
+    void prepareBodies(const ProjectionSolids& solids, float density);
+    /// Renormalised bilinear weights at p over the cells that are not solid (air keeps its share with
+    /// phi = 0; only fluid cells are written), and where the used cell centres sit on average; false
+    /// when every cell of the stencil is solid or p lies outside the grid.
+    bool sampleWeights(Vec2 p, int cells[4], float weights[4], Vec2& centroid) const;
+    /// out += the compression the bodies remove when the pressure v pushes them (rho A J M^-1 J^T v).
+    void addBodyTerm(const std::vector<float>& v, std::vector<float>& out) const;
     void solve();
-    void displace(PassContext& ctx);
+    /// Moves the particles; fluidMass [kg] and density [kg/m^2] are the fluid's total and mean per area.
+    void displace(PassContext& ctx, ProjectionSolids& solids, double fluidMass, float density);
+    /// Open share of the face between cells a and b (1 without solids) [-].
+    float openFace(int a, int b) const;
+    /// True when p lies in one of the grid's cells.
+    bool insideGrid(Vec2 p) const;
     int cellOf(int x, int y) const { return y * nx_ + x; }
 
     // Grid: nx_ x ny_ cells of cellX_ x cellY_ from origin_; closed_ = the edges are the container's walls
@@ -70,10 +99,30 @@ private:
     bool closed_ = false;
     float dt_ = 0.0f;  ///< substep of the last solve [s]
     std::vector<float> count_;     ///< particles per cell (cloud-in-cell), in units of the rest count
-    std::vector<unsigned char> fluid_;  ///< 1 = unknown, 0 = empty (phi = 0)
+    std::vector<float> solid_;          ///< share of each cell a solid covers (cloud-in-cell) [-]
+    std::vector<unsigned char> kind_;   ///< kAir (phi = 0), kFluid (unknown) or kSolid (no flux)
+    bool anySolid_ = false;             ///< some solid area lies in the grid this substep
+    bool anchored_ = false;             ///< some of it does not yield (static, kinematic): takes up momentum
     std::vector<float> phi_, rhs_, r_, p_, ap_;
     std::vector<float> gradX_, gradY_;  ///< d on the x and y faces [m]
+    std::vector<float> scaleX_, scaleY_;  ///< gradient scale of each face (0 = no flux, 1/theta at the surface)
     std::vector<Vec2> step_;            ///< each particle's displacement [m]
+    // Coupled bodies: each outline piece's bilinear stencil over the cells that are not solid
+    // (renormalised; air cells keep their share, with phi = 0), and its flux per unit body motion.
+    struct PieceStencil {
+        static constexpr int kSize = 4;  ///< one bilinear sample
+        int cell[kSize];
+        float weight[kSize];
+        Vec2 linear;    ///< n l / A_cell [1/m]
+        float angular;  ///< (r x n) l / A_cell [-]
+        int body;
+    };
+    std::vector<PieceStencil> pieces_;
+    struct BodyTerm {
+        float inverseMass, inverseInertia;  ///< times rho A_cell
+    };
+    std::vector<BodyTerm> bodyTerms_;
+    mutable std::vector<float> bodyScratch_;  ///< addBodyTerm: J^T v per body (3 each)
 };
 
 }  // namespace fluid
