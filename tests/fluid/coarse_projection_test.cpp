@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "test_scenes.h"
@@ -127,6 +128,43 @@ TEST_CASE("projection: a compressed weightless blob keeps its momentum", "[fluid
     }
     INFO("largest momentum drift " << drift << " kg m/s, against M v = " << massSum * speedScale);
     CHECK(drift <= 0.01 * massSum * speedScale);
+}
+
+TEST_CASE("projection: fluid inside a container it does not touch keeps its momentum, two masses",
+          "[fluid][projection][momentum]") {
+    // A closed grid: the container's walls could take momentum, but no fluid lies in an edge cell, so
+    // the projection's mass-weighted mean move is removed as in open space. (Before, it was not: the
+    // momentum drifted by 9% of sum |m v| in one second.)
+    WorldDef def = testing::weightlessDef();
+    def.solver.coarseProjection = true;
+    def.container.enabled = true;
+    def.container.box = Aabb{{-2.0f, -2.0f}, {2.0f, 2.0f}};
+    auto w = testing::makeWorld(def);
+    MaterialDef heavy;
+    heavy.density = 3000.0f;
+    const MaterialId heavyId = w->createMaterial(heavy).value;
+    REQUIRE(w->fillCircle(Vec2{-0.1f, 0.0f}, 0.25f, FillDef{}));
+    FillDef dense;
+    dense.material = heavyId;
+    REQUIRE(w->fillCircle(Vec2{0.3f, 0.1f}, 0.15f, dense));
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-0.5f, 0.5f);
+    for (int i = 0; i < w->particleCount(); ++i) REQUIRE(w->setVelocity(i, Vec2{u(rng), u(rng)}));
+    const Vec2d p0 = testing::momentum(*w);
+    double scale = 0.0;
+    for (int i = 0; i < w->particleCount(); ++i) scale += w->particleMass(w->materials()[i]) * length(w->velocities()[i]);
+    for (int k = 0; k < 60; ++k) {
+        REQUIRE(w->step(kFrame));
+        const Aabb b = w->bounds();
+        REQUIRE(b.lower.x > -1.8f);  // clear of the walls' cells (2 h = 0.1 m)
+        REQUIRE(b.upper.x < 1.8f);
+        REQUIRE(b.lower.y > -1.8f);
+        REQUIRE(b.upper.y < 1.8f);
+    }
+    const Vec2d p1 = testing::momentum(*w);
+    INFO("momentum before (" << p0.x << ", " << p0.y << ") after (" << p1.x << ", " << p1.y << "), scale " << scale);
+    CHECK(std::fabs(p1.x - p0.x) < 2e-3 * scale);
+    CHECK(std::fabs(p1.y - p0.y) < 2e-3 * scale);
 }
 
 TEST_CASE("projection: a particle flung far away makes it skip that substep instead of allocating a huge grid",

@@ -177,6 +177,15 @@ void CoarseProjection::countParticles(const PassContext& ctx, float slack, const
         else kind_[c] = count_[c] >= kFilled * open ? kFluid : kAir;
         if (kind_[c] != kFluid) phi_[c] = 0.0f;
     }
+    // Fluid in an edge cell of a closed grid can push on the container's walls.
+    wallContact_ = false;
+    if (closed_)
+        for (int y = 0; y < ny_ && !wallContact_; ++y)
+            for (int x = 0; x < nx_; ++x)
+                if ((x == 0 || y == 0 || x == nx_ - 1 || y == ny_ - 1) && kind_[cellOf(x, y)] == kFluid) {
+                    wallContact_ = true;
+                    break;
+                }
     // Compression beyond the slack is pushed out everywhere; expansion beyond it is drawn in only in
     // cells whose four neighbours hold fluid or solid (a cell at the surface is short of particles
     // because it is partly empty). One-sided everywhere, the counts' noise would only ever push: a
@@ -419,15 +428,15 @@ void CoarseProjection::displace(PassContext& ctx, ProjectionSolids& solids, doub
         bodies = bodies + o.impulse;
     }
     Vec2* positions = ctx.particles.position.data();
-    if (closed_ || anchored_) {
+    if (wallContact_ || anchored_) {
         forEachParticleRange(*ctx.tasks, n, [&](int begin, int end) {
             for (int i = begin; i < end; ++i) positions[i] = positions[i] + displacement(positions[i]);
         });
         return;
     }
-    // Without walls or solids that do not yield, nothing can take up momentum: remove the mass-weighted
-    // mean of the fluid's moves and the bodies' impulses, which the discrete free surface (phi = 0 at
-    // the centres of the empty cells, not at the particles) leaves.
+    // Without walls or solids that do not yield within reach, nothing can take up momentum: remove the
+    // mass-weighted mean of the fluid's moves and the bodies' impulses, which the discrete free surface
+    // (phi = 0 at the centres of the empty cells, not at the particles) leaves.
     step_.resize(static_cast<std::size_t>(n));
     Vec2* step = step_.data();
     forEachParticleRange(*ctx.tasks, n, [&](int begin, int end) {
@@ -456,7 +465,7 @@ void CoarseProjection::apply(PassContext& ctx, float slack, ProjectionSolids& so
     countParticles(ctx, slack, solids.areas);
     // The fluid's mean mass per area, for the pressure on bodies and the momentum balance.
     double fluidMass = 0.0;
-    if (!solids.outlines.empty() || !closed_)
+    if (!solids.outlines.empty() || !(wallContact_ || anchored_))
         for (int i = 0; i < ctx.particles.size(); ++i)
             fluidMass += ctx.materials.mass[ctx.particles.material[static_cast<std::size_t>(i)]];
     const float density = static_cast<float>(fluidMass / (double(ctx.particles.size()) * ctx.spacing * ctx.spacing));

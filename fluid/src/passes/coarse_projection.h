@@ -103,6 +103,7 @@ private:
     std::vector<unsigned char> kind_;   ///< kAir (phi = 0), kFluid (unknown) or kSolid (no flux)
     bool anySolid_ = false;             ///< some solid area lies in the grid this substep
     bool anchored_ = false;             ///< some of it does not yield (static, kinematic): takes up momentum
+    bool wallContact_ = false;          ///< fluid lies in an edge cell of a closed grid (the walls take momentum)
     std::vector<float> phi_, rhs_, r_, p_, ap_;
     std::vector<float> gradX_, gradY_;  ///< d on the x and y faces [m]
     std::vector<float> scaleX_, scaleY_;  ///< gradient scale of each face (0 = no flux, 1/theta at the surface)
