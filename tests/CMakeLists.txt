@@ -37,6 +37,7 @@ add_executable(coupling-tests
   main.cpp
   coupling/momentum_test.cpp
   coupling/projection_coupling_test.cpp
+  coupling/archimedes_test.cpp
   coupling/contact_test.cpp
   coupling/world_test.cpp
   coupling/springs_coupling_test.cpp

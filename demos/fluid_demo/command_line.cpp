@@ -54,6 +54,9 @@ std::string helpText() {
         "  --iterations N    relaxation iterations per substep of the pressure method, N >= 1: Gauss-Seidel sweeps\n"
         "                    (SolverDef::relaxationIterations, default 1) or, for positionBased, Jacobi iterations\n"
         "                    (SolverDef::positionBased.iterations, default 4)\n"
+        "  --cohesion X      the scenes' water: MaterialDef::cohesion, 0 <= X <= 1 (default 1)\n"
+        "  --near-ratio X    the scenes' water: MaterialDef::nearStiffnessRatio, 0 <= X <= 10 (default 0.2);\n"
+        "                    --cohesion 0 --near-ratio 0.05 floats bodies by Archimedes (docs/solver.md)\n"
         "  --no-springs      build the scene's spring objects as plain fluid (same particles), to\n"
         "                    measure what springs cost\n"
         "  --json            print one JSON object with the run's figures as the last line on stdout\n"
@@ -88,7 +91,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
         const bool takesValue = flag == "--scene" || flag == "--steps" || flag == "--dt" ||
                                 flag == "--substeps" || flag == "--particles" || flag == "--threads" ||
                                 flag == "--crates" || flag == "--stiffness-scale" || flag == "--frames" || flag == "--every" || flag == "--preset" ||
-                                flag == "--projection" || flag == "--pressure" || flag == "--iterations";
+                                flag == "--projection" || flag == "--pressure" || flag == "--iterations" ||
+                                flag == "--cohesion" || flag == "--near-ratio";
         const bool isSwitch =
             flag == "--help" || flag == "-h" || flag == "--list" || flag == "--json" || flag == "--no-springs";
         if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
@@ -145,6 +149,12 @@ ParseResult parseCommandLine(int argc, char** argv) {
             o.pressure = value;
         } else if (flag == "--iterations") {
             if (!parseInt(value, 1, o.iterations)) return fail("--iterations must be an integer >= 1 (got " + value + ")");
+        } else if (flag == "--cohesion") {
+            if (!scenes::parseInRange(value, 0.0, 1.0, o.cohesion))
+                return fail("--cohesion must be a number from 0 to 1 (got " + value + ")");
+        } else if (flag == "--near-ratio") {
+            if (!scenes::parseInRange(value, 0.0, 10.0, o.nearRatio))
+                return fail("--near-ratio must be a number from 0 to 10 (got " + value + ")");
         }
     }
     return result;

@@ -25,6 +25,8 @@ struct DemoOptions {
     std::string preset;    ///< "fast", "balanced" or "accurate" (fluid::solverPreset); empty = SolverDef defaults
     std::string pressure;  ///< --pressure: a PressureMethod's name; empty = the preset's (or SolverDef's) method
     int iterations = 0;    ///< --iterations: relaxation iterations per substep of the method; 0 = the solver's
+    float cohesion = -1.0f;   ///< --cohesion: the water's MaterialDef::cohesion; -1 = the scene's
+    float nearRatio = -1.0f;  ///< --near-ratio: the water's MaterialDef::nearStiffnessRatio; -1 = the scene's
 };
 
 /// Outcome of parsing: ok, or the message for stderr (fluid-demo then exits with status 2).

@@ -31,6 +31,8 @@ scenes::SceneOptions sceneOptions(const fluid_demo::DemoOptions& o) {
     fluid::PressureMethod method;
     if (scenes::pressureMethodFromName(o.pressure.c_str(), method)) s.pressureMethod = method;
     s.iterations = o.iterations;
+    s.waterCohesion = o.cohesion;
+    s.waterNearRatio = o.nearRatio;
     return s;
 }
 

@@ -33,4 +33,15 @@ inline bool parsePositive(const std::string& text, float& out) {
     return true;
 }
 
+/// A finite number in [min, max] (also after rounding to float) into out; false (out unchanged) otherwise.
+inline bool parseInRange(const std::string& text, double min, double max, float& out) {
+    if (text.empty()) return false;
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (errno != 0 || *end != '\0' || !std::isfinite(value) || value < min || value > max) return false;
+    out = static_cast<float>(value);
+    return true;
+}
+
 }  // namespace scenes

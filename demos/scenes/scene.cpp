@@ -128,7 +128,10 @@ fluid::Status Scene::createTankWorld(float spacing, const fluid::Aabb& tank, flo
 }
 
 fluid::Result<fluid::MaterialId> Scene::fillWater(const fluid::Aabb& box) {
-    fluid::Result<fluid::MaterialId> water = world().createMaterial(waterIgnoringTank());
+    fluid::MaterialDef def = waterIgnoringTank();
+    if (options().waterCohesion >= 0.0f) def.cohesion = options().waterCohesion;
+    if (options().waterNearRatio >= 0.0f) def.nearStiffnessRatio = options().waterNearRatio;
+    fluid::Result<fluid::MaterialId> water = world().createMaterial(def);
     if (!water) return water;
     fluid::FillDef fill;
     fill.material = water.value;

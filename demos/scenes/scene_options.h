@@ -39,6 +39,10 @@ struct SceneOptions {
     /// for positionBased (SolverDef::positionBased.iterations), else Gauss-Seidel sweeps
     /// (SolverDef::relaxationIterations); 0 = keep the preset's or `solver`'s.
     int iterations = 0;
+    /// The tank scenes' water (Scene::fillWater): MaterialDef::cohesion and nearStiffnessRatio; -1 =
+    /// the scene's (the library's defaults).
+    float waterCohesion = -1.0f;
+    float waterNearRatio = -1.0f;
     /// Name of a library preset ("fast", "balanced", "accurate"): the scene's solver is fluid::solverPreset
     /// of it instead of `solver`; empty = use `solver`.
     std::string preset;
