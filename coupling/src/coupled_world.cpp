@@ -5,8 +5,13 @@
 //   gravity <- b2World::GetGravity()
 //   fluid::World::step(dt, hooks):  plan substeps (fluid speed, stiffness, fastest body near fluid)
 //   for each substep of length h = dt / n:
-//     fluid: emit -> gravity -> predict -> grid -> viscosity -> relaxation
-//     hooks.collide:   for each fixture child near the fluid (AABB test, then grid cells):
+//     fluid: emit -> gravity -> predict -> grid
+//     hooks.sampleBoundaries: surfaces within reach of particles (boundary samples); with
+//                      SolverDef::coarseProjection also each fixture's area and each dynamic body's
+//                      outline, mass and inertia (solid_pieces.h) for the projection's solve
+//     fluid: viscosity -> relaxation [-> projection]
+//     hooks.collide:   the relaxation's and the projection's pressure on each body, equal and opposite;
+//                      for each fixture child near the fluid (AABB test, then grid cells):
 //                        swept particle-vs-shape test in the body's frame (pose now -> pose + v h),
 //                        project the particle onto the surface, remove the normal relative velocity,
 //                        Coulomb friction, restitution, stickiness (Clavet §6, §6.2);

@@ -43,7 +43,9 @@ struct SolverDef {
     /// fastest particle, a column of its stagnation head v^2 / 2g instead of the fluid's depth: a pool
     /// at rest takes a few substeps (docs/solver.md, "Coarse-grid projection"). Off = Clavet alone.
     /// A substep whose grid would exceed max(65536, 4 x particles) cells (fluid spread very wide)
-    /// skips the projection.
+    /// skips the projection. Solids a SolidHooks collider reports (the Box2D coupling does) take no
+    /// fluid and pass no flux; movable bodies feel the projection's pressure on their outline, solved
+    /// together with their motion. Off by default: a resting pool keeps a small jitter under it.
     bool coarseProjection = false;
     /// Substeps per step: 0 = adaptive (from the fastest particle and the stiffness), else fixed.
     int substeps = 0;
