@@ -187,9 +187,11 @@ void CoarseProjection::countParticles(const PassContext& ctx, float slack, const
                     break;
                 }
     // Compression beyond the slack is pushed out everywhere; expansion beyond it is drawn in only in
-    // cells whose four neighbours hold fluid or solid (a cell at the surface is short of particles
-    // because it is partly empty). One-sided everywhere, the counts' noise would only ever push: a
-    // settling pool's centre of mass rose 5 mm (3% of its potential energy) in its first 20 frames.
+    // cells clear of solids whose four neighbours hold fluid too (a cell at the surface is short of
+    // particles because it is partly empty; next to a body, because the fluid keeps its distance, and
+    // drawing it in there sucked a floating crate down at 700 times its weight). One-sided
+    // everywhere, the counts' noise would only ever push: a settling pool's centre of mass rose 5 mm
+    // (3% of its potential energy) in its first 20 frames.
     for (int y = 0; y < ny_; ++y)
         for (int x = 0; x < nx_; ++x) {
             const int c = cellOf(x, y);
@@ -303,7 +305,7 @@ void CoarseProjection::solve() {
     }
 }
 
-bool CoarseProjection::sampleWeights(Vec2 p, int cells[4], float weights[4], Vec2& centroid) const {
+bool CoarseProjection::sampleWeights(Vec2 p, int cells[4], float weights[4]) const {
     for (int k = 0; k < 4; ++k) {
         cells[k] = -1;
         weights[k] = 0.0f;
@@ -314,12 +316,10 @@ bool CoarseProjection::sampleWeights(Vec2 p, int cells[4], float weights[4], Vec
     const int xs[4] = {a.lo, a.hi, a.lo, a.hi}, ys[4] = {b.lo, b.lo, b.hi, b.hi};
     const float ws[4] = {(1.0f - a.w) * (1.0f - b.w), a.w * (1.0f - b.w), (1.0f - a.w) * b.w, a.w * b.w};
     float total = 0.0f;
-    Vec2 sum{};
     for (int k = 0; k < 4; ++k) {
         const int c = cellOf(xs[k], ys[k]);
         if (kind_[c] == kSolid || ws[k] == 0.0f) continue;
         total += ws[k];
-        sum = sum + ws[k] * Vec2{(static_cast<float>(xs[k]) + 0.5f) * cellX_, (static_cast<float>(ys[k]) + 0.5f) * cellY_};
         if (kind_[c] == kFluid) {
             cells[k] = c;
             weights[k] = ws[k];
@@ -327,7 +327,6 @@ bool CoarseProjection::sampleWeights(Vec2 p, int cells[4], float weights[4], Vec
     }
     if (!(total > 0.0f)) return false;
     for (int k = 0; k < 4; ++k) weights[k] /= total;
-    centroid = origin_ + (1.0f / total) * sum;
     return true;
 }
 
@@ -343,8 +342,7 @@ void CoarseProjection::prepareBodies(const ProjectionSolids& solids, float densi
         // the normal from samples further out, or sampling half a cell out, floated the crates of
         // floating_crates worse: measured in docs/solver.md.)
         PieceStencil ps{};
-        Vec2 centroid;
-        sampleWeights(o.position, ps.cell, ps.weight, centroid);
+        sampleWeights(o.position, ps.cell, ps.weight);
         const MovableBody& body = solids.bodies[static_cast<std::size_t>(o.body)];
         const Vec2 r = o.position - body.centre;
         ps.linear = (o.length / cellArea) * o.normal;
