@@ -42,6 +42,7 @@ void SubstepAccess::addBoundarySample(int particle, Vec2 normal, float distance,
 bool SubstepAccess::wantsSolidAreas() const { return world_.impl().def.solver.coarseProjection; }
 
 void SubstepAccess::addSolidArea(Vec2 position, float area, int body) {
+    if (!isFinite(position) || !std::isfinite(area) || !(area > 0.0f)) return;  // nothing to take space
     ProjectionSolids& solids = world_.impl().solids;
     if (body >= static_cast<int>(solids.bodies.size())) body = -1;
     solids.areas.push_back(SolidArea{position, area, body < 0 ? -1 : body});
@@ -58,6 +59,7 @@ int SubstepAccess::addMovableBody(Vec2 centre, float mass, float inertia) {
 void SubstepAccess::addSolidOutline(Vec2 position, Vec2 normal, float length, int body) {
     ProjectionSolids& solids = world_.impl().solids;
     if (body < 0 || body >= static_cast<int>(solids.bodies.size())) return;
+    if (!isFinite(position) || !isFinite(normal) || !std::isfinite(length) || !(length > 0.0f)) return;
     solids.outlines.push_back(SolidOutline{position, normal, length, body, Vec2{}});
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -182,4 +183,43 @@ TEST_CASE("projection: a particle flung far away makes it skip that substep inst
     CHECK(w->particleCount() == n);
     CHECK(w->profile()[Pass::projection].runs == 2);
     for (int i = 0; i < n; ++i) REQUIRE(std::isfinite(w->positions()[i].x));
+}
+
+TEST_CASE("projection: a collider's non-finite or empty solid pieces are ignored, the fluid stays finite",
+          "[fluid][projection]") {
+    // A game's own SolidHooks may hand over garbage; the projection must not take a NaN area or
+    // outline into its solve.
+    struct BadCollider final : SolidHooks {
+        int body = -1;
+        bool hasSolidsNear(const Aabb&) override { return true; }
+        float fastestSolidSpeed() override { return 0.0f; }
+        void sampleBoundaries(SubstepAccess& access) override {
+            const float nan = std::numeric_limits<float>::quiet_NaN();
+            const float inf = std::numeric_limits<float>::infinity();
+            access.addSolidArea(Vec2{0.5f, 0.2f}, nan, -1);
+            access.addSolidArea(Vec2{nan, 0.2f}, 0.01f, -1);
+            access.addSolidArea(Vec2{0.5f, 0.2f}, inf, -1);
+            access.addSolidArea(Vec2{0.5f, 0.2f}, -1.0f, 7);  // negative area, unknown body
+            body = access.addMovableBody(Vec2{0.5f, 0.2f}, nan, 1.0f);
+            CHECK(body == -1);
+            body = access.addMovableBody(Vec2{0.5f, 0.2f}, 1.0f, 1.0f);
+            access.addSolidOutline(Vec2{0.5f, 0.2f}, Vec2{0.0f, -1.0f}, nan, body);
+            access.addSolidOutline(Vec2{0.5f, nan}, Vec2{0.0f, -1.0f}, 0.01f, body);
+            access.addSolidOutline(Vec2{0.5f, 0.2f}, Vec2{0.0f, -1.0f}, 0.01f, 42);  // unknown body
+            CHECK(access.solidOutlines().empty());
+        }
+        void collide(SubstepAccess&) override {}
+        void advance(SubstepAccess&, float) override {}
+        void finishStep(SubstepAccess&) override {}
+    };
+    WorldDef def;
+    def.particleSpacing = 0.02f;
+    def.container.enabled = true;
+    def.container.box = Aabb{{0.0f, 0.0f}, {1.0f, 1.0f}};
+    def.solver.coarseProjection = true;
+    auto w = testing::makeWorld(def);
+    REQUIRE(w->fillBox(Aabb{{0.0f, 0.0f}, {1.0f, 0.4f}}, FillDef{}));
+    BadCollider collider;
+    for (int k = 0; k < 20; ++k) REQUIRE(w->step(kFrame, &collider));
+    for (int i = 0; i < w->particleCount(); ++i) REQUIRE(isFinite(w->positions()[i]));
 }

@@ -96,12 +96,14 @@ public:
     /// collider need not rasterize its solids otherwise.
     bool wantsSolidAreas() const;
     /// Adds a piece of a solid's area (see SolidArea); only during sampleBoundaries. Pieces a few per
-    /// spacing^2 or finer keep the projection's view of a moving body smooth.
+    /// spacing^2 or finer keep the projection's view of a moving body smooth. A non-finite position or
+    /// an area that is not positive and finite is ignored; a body index never returned counts as -1.
     void addSolidArea(Vec2 position, float area, int body);
     /// Adds a movable body (see MovableBody) and returns its index for addSolidOutline; only during
     /// sampleBoundaries. Mass and inertia must be positive and finite (else the body is left out: -1).
     int addMovableBody(Vec2 centre, float mass, float inertia);
     /// Adds a piece of a movable body's outline (see SolidOutline); only during sampleBoundaries.
+    /// Ignored for an unknown body, a non-finite position or normal, or a length not positive.
     void addSolidOutline(Vec2 position, Vec2 normal, float length, int body);
     /// The outline pieces of this substep, with the projection's impulses once it has run (from the
     /// solids pass on).
