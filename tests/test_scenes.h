@@ -84,6 +84,30 @@ inline fluid::Vec2d momentum(const fluid::World& w) {
     return p;
 }
 
+/// Sum of |m v| over the particles [kg m/s]: the size a momentum drift from float rounding is
+/// measured against.
+inline double momentumScale(const fluid::World& w) {
+    double scale = 0.0;
+    for (int i = 0; i < w.particleCount(); ++i)
+        scale += w.particleMass(w.materials()[i]) * fluid::length(w.velocities()[i]);
+    return scale;
+}
+
+/// The zero-gravity momentum tests' fluid: material 0 in a disc of radius 0.25 m at (-0.1, 0) m,
+/// `heavy` in one of 0.15 m at (0.3, 0.1) m, every particle moving at drift plus a velocity drawn
+/// uniformly from [-0.5, 0.5]^2 m/s (seeded). False if a fill or a velocity was refused.
+inline bool fillTwoMassBlobs(fluid::World& w, fluid::MaterialId heavy, unsigned seed, fluid::Vec2 drift = {}) {
+    if (!w.fillCircle(fluid::Vec2{-0.1f, 0.0f}, 0.25f, fluid::FillDef{})) return false;
+    fluid::FillDef dense;
+    dense.material = heavy;
+    if (!w.fillCircle(fluid::Vec2{0.3f, 0.1f}, 0.15f, dense)) return false;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-0.5f, 0.5f);
+    for (int i = 0; i < w.particleCount(); ++i)
+        if (!w.setVelocity(i, fluid::Vec2{drift.x + u(rng), drift.y + u(rng)})) return false;
+    return true;
+}
+
 /// A stand-in for a game's job system: runs the chunks on the calling thread, last chunk first, each
 /// under a different worker index, to show that neither the chunking nor the order matters.
 class ReversedJobs final : public fluid::TaskSystem {

@@ -1,5 +1,7 @@
 // Particles push bodies with exactly the impulses bodies give particles: in zero gravity the total
-// momentum of fluid plus free bodies is conserved while nothing touches the static walls.
+// momentum of fluid plus free bodies is conserved while nothing touches the static walls, with
+// Clavet's relaxation alone and with the coarse projection (whose pressure on bodies is solved with
+// their motion).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -7,8 +9,10 @@
 
 #include "coupling_scenes.h"
 
-TEST_CASE("zero gravity: momentum of fluid and bodies together is conserved", "[coupling][momentum]") {
-    testing::CoupledScene s = testing::makeCoupled(0.02f, b2Vec2(0.0f, 0.0f));
+namespace {
+
+void checkMomentumOfFluidAndBodies(const fluid::SolverDef& solver) {
+    testing::CoupledScene s = testing::makeCoupled(0.02f, b2Vec2(0.0f, 0.0f), {}, {}, solver);
     s.box2d->SetGravity(b2Vec2(0.0f, 0.0f));
     testing::addTank(*s.box2d, 6.0f, 6.0f);  // walls far from everything below
     // The bodies start clear of the fluid (a circle of radius 0.3 at (3, 3)) and run into it.
@@ -53,4 +57,17 @@ TEST_CASE("zero gravity: momentum of fluid and bodies together is conserved", "[
     REQUIRE(contacts > 100);  // the bodies did hit the fluid
     CHECK(std::fabs(p1.x - p0.x) < 2e-3 * scale0);
     CHECK(std::fabs(p1.y - p0.y) < 2e-3 * scale0);
+}
+
+}  // namespace
+
+TEST_CASE("zero gravity: momentum of fluid and bodies together is conserved", "[coupling][momentum]") {
+    checkMomentumOfFluidAndBodies(fluid::SolverDef{});
+}
+
+TEST_CASE("coarse projection: zero gravity, fluid and free bodies keep their momentum",
+          "[coupling][projection][momentum]") {
+    fluid::SolverDef solver;
+    solver.coarseProjection = true;
+    checkMomentumOfFluidAndBodies(solver);
 }

@@ -143,17 +143,9 @@ TEST_CASE("projection: fluid inside a container it does not touch keeps its mome
     auto w = testing::makeWorld(def);
     MaterialDef heavy;
     heavy.density = 3000.0f;
-    const MaterialId heavyId = w->createMaterial(heavy).value;
-    REQUIRE(w->fillCircle(Vec2{-0.1f, 0.0f}, 0.25f, FillDef{}));
-    FillDef dense;
-    dense.material = heavyId;
-    REQUIRE(w->fillCircle(Vec2{0.3f, 0.1f}, 0.15f, dense));
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<float> u(-0.5f, 0.5f);
-    for (int i = 0; i < w->particleCount(); ++i) REQUIRE(w->setVelocity(i, Vec2{u(rng), u(rng)}));
+    REQUIRE(testing::fillTwoMassBlobs(*w, w->createMaterial(heavy).value, 7));
     const Vec2d p0 = testing::momentum(*w);
-    double scale = 0.0;
-    for (int i = 0; i < w->particleCount(); ++i) scale += w->particleMass(w->materials()[i]) * length(w->velocities()[i]);
+    const double scale = testing::momentumScale(*w);
     for (int k = 0; k < 60; ++k) {
         REQUIRE(w->step(kFrame));
         const Aabb b = w->bounds();

@@ -22,20 +22,10 @@ TEST_CASE("zero gravity: total momentum is conserved while no particle touches a
     MaterialDef heavy = water;
     heavy.density = 3000.0f;  // different mass: the split must still conserve momentum
     heavy.viscosityBeta = 1.0f;
-    const MaterialId heavyId = w->createMaterial(heavy).value;
-    FillDef light;
-    REQUIRE(w->fillCircle(Vec2{-0.1f, 0.0f}, 0.25f, light));
-    FillDef dense;
-    dense.material = heavyId;
-    REQUIRE(w->fillCircle(Vec2{0.3f, 0.1f}, 0.15f, dense));
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<float> u(-0.5f, 0.5f);
-    for (int i = 0; i < w->particleCount(); ++i) REQUIRE(w->setVelocity(i, Vec2{u(rng), u(rng)}));
+    REQUIRE(testing::fillTwoMassBlobs(*w, w->createMaterial(heavy).value, 7));
 
     const Vec2d p0 = testing::momentum(*w);
-    double scale = 0.0;  // sum of |m v|: the size of momentum a rounding error is measured against
-    for (int i = 0; i < w->particleCount(); ++i)
-        scale += w->particleMass(w->materials()[i]) * length(w->velocities()[i]);
+    const double scale = testing::momentumScale(*w);
     const double energy0 = testing::kineticEnergy(*w);
     // A particle touches a wall once it is within half a spacing of it; none may get that close.
     const float inner = 2.0f - w->spacing();

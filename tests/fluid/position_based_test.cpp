@@ -117,18 +117,9 @@ TEST_CASE("position based: zero-gravity momentum is conserved with two masses an
     auto w = testing::makeWorld(def);
     MaterialDef heavy;
     heavy.density = 3000.0f;  // the pair corrections and XSPH split by mass: momentum must still hold
-    const MaterialId heavyId = w->createMaterial(heavy).value;
-    REQUIRE(w->fillCircle(Vec2{-0.1f, 0.0f}, 0.25f, FillDef{}));
-    FillDef dense;
-    dense.material = heavyId;
-    REQUIRE(w->fillCircle(Vec2{0.3f, 0.1f}, 0.15f, dense));
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<float> u(-0.5f, 0.5f);
-    for (int i = 0; i < w->particleCount(); ++i) REQUIRE(w->setVelocity(i, Vec2{0.2f + u(rng), u(rng)}));
+    REQUIRE(testing::fillTwoMassBlobs(*w, w->createMaterial(heavy).value, 11, Vec2{0.2f, 0.0f}));
     const Vec2d p0 = testing::momentum(*w);
-    double scale = 0.0;
-    for (int i = 0; i < w->particleCount(); ++i)
-        scale += w->particleMass(w->materials()[i]) * length(w->velocities()[i]);
+    const double scale = testing::momentumScale(*w);
     const double energy0 = testing::kineticEnergy(*w);
     const float inner = 2.0f - w->spacing();
     for (int k = 0; k < 60; ++k) {
