@@ -132,7 +132,7 @@ public:
         const fluid::Vec2* x = access.positions();
         const fluid::MaterialId* material = access.materials();
         candidates_.clear();
-        projectionBodies_.clear();
+        slotOfProjectionBody_.clear();
         for (b2Body* body = owner_.world_->GetBodyList(); body; body = body->GetNext()) {
             const b2Transform now = body->GetTransform();
             const b2Transform next = predictedTransform(body, dt);
@@ -383,21 +383,25 @@ private:
     }
 
     int slotOfProjectionBody(int body) const {
-        for (const auto& entry : projectionBodies_)
-            if (entry.second == body) return entry.first;
-        return -1;
+        return body >= 0 && body < static_cast<int>(slotOfProjectionBody_.size())
+                   ? slotOfProjectionBody_[static_cast<std::size_t>(body)]
+                   : -1;
     }
 
     // The projection's index of a candidate's body, registering it on first use this substep.
     int projectionBodyOf(fluid::SubstepAccess& access, const Candidate& cand) {
-        for (const auto& entry : projectionBodies_)
-            if (entry.first == cand.slot) return entry.second;
+        for (std::size_t k = 0; k < slotOfProjectionBody_.size(); ++k)
+            if (slotOfProjectionBody_[k] == cand.slot) return static_cast<int>(k);
         const b2Body* b = cand.body;
         const float mass = b->GetMass();
         const float inertia = b->GetInertia() - mass * b->GetLocalCenter().LengthSquared();
         const b2Vec2 centre = b2Mul(cand.next, b->GetLocalCenter());
         const int index = access.addMovableBody(toFluid(centre), mass, inertia);
-        projectionBodies_.emplace_back(cand.slot, index);
+        if (index >= 0) {
+            if (index >= static_cast<int>(slotOfProjectionBody_.size()))
+                slotOfProjectionBody_.resize(static_cast<std::size_t>(index) + 1, -1);
+            slotOfProjectionBody_[static_cast<std::size_t>(index)] = cand.slot;
+        }
         return index;
     }
 
@@ -437,7 +441,7 @@ private:
     std::vector<int> near_;
     std::vector<b2Vec2> areaPieces_;           // addSolidPieces' scratch
     std::vector<OutlinePiece> outlinePieces_;  // addSolidPieces' scratch
-    std::vector<std::pair<int, int>> projectionBodies_;  // this substep: impulse slot -> projection body
+    std::vector<int> slotOfProjectionBody_;  // this substep: the projection's body index -> impulse slot
 };
 
 struct CoupledWorld::State {

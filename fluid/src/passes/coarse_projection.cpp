@@ -305,12 +305,12 @@ void CoarseProjection::solve() {
     }
 }
 
-bool CoarseProjection::sampleWeights(Vec2 p, int cells[4], float weights[4]) const {
+void CoarseProjection::sampleWeights(Vec2 p, int cells[4], float weights[4]) const {
     for (int k = 0; k < 4; ++k) {
         cells[k] = -1;
         weights[k] = 0.0f;
     }
-    if (!insideGrid(p)) return false;
+    if (!insideGrid(p)) return;
     const Stencil a = stencil((p.x - origin_.x) / cellX_ - 0.5f, nx_);
     const Stencil b = stencil((p.y - origin_.y) / cellY_ - 0.5f, ny_);
     const int xs[4] = {a.lo, a.hi, a.lo, a.hi}, ys[4] = {b.lo, b.lo, b.hi, b.hi};
@@ -325,9 +325,8 @@ bool CoarseProjection::sampleWeights(Vec2 p, int cells[4], float weights[4]) con
             weights[k] = ws[k];
         }
     }
-    if (!(total > 0.0f)) return false;
+    if (!(total > 0.0f)) return;
     for (int k = 0; k < 4; ++k) weights[k] /= total;
-    return true;
 }
 
 void CoarseProjection::prepareBodies(const ProjectionSolids& solids, float density) {

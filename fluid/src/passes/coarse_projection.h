@@ -77,9 +77,9 @@ private:
     /// The outline pieces' stencils and the bodies' inverse masses, for the coupled solve.
     void prepareBodies(const ProjectionSolids& solids, float density);
     /// Renormalised bilinear weights at p over the cells that are not solid (air keeps its share with
-    /// phi = 0; only fluid cells are written); false when every cell of the stencil is solid or p lies
-    /// outside the grid.
-    bool sampleWeights(Vec2 p, int cells[4], float weights[4]) const;
+    /// phi = 0; only fluid cells are written); all weights 0 when every cell of the stencil is solid or
+    /// p lies outside the grid.
+    void sampleWeights(Vec2 p, int cells[4], float weights[4]) const;
     /// out += the compression the bodies remove when the pressure v pushes them (rho A J M^-1 J^T v).
     void addBodyTerm(const std::vector<float>& v, std::vector<float>& out) const;
     void solve();
