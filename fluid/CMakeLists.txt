@@ -48,6 +48,12 @@ target_include_directories(fluid
 set_source_files_properties(
   src/passes/apply_viscosity.cpp src/passes/relax_double_density.cpp src/passes/relax_position_based.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fassociative-math;-fno-signed-zeros;-ffinite-math-only")
+# The pair loops also compiled for AVX2 and picked at start-up (src/passes/simd_dispatch.h): off with
+# -march=native, and off on request for the same bits on every x86-64 CPU.
+option(FLUID_SIMD_DISPATCH "Compile the pair loops for SSE2 and AVX2, chosen at start-up" ON)
+if(FLUID_SIMD_DISPATCH AND NOT FLUID_NATIVE)
+  target_compile_definitions(fluid PRIVATE FLUID_SIMD_DISPATCH)
+endif()
 # The built-in ThreadPool (src/thread_pool.cpp) uses std::thread.
 find_package(Threads REQUIRED)
 target_link_libraries(fluid PUBLIC Threads::Threads)

@@ -16,11 +16,12 @@
 #include "parallel_loops.h"
 #include "particle_store.h"
 #include "row_pipeline.h"
+#include "simd_dispatch.h"
 
 namespace fluid {
 namespace {
 
-void viscousCell(PassContext& ctx, ViscosityScratch& s, const CellRun& run) {
+FLUID_PAIR_LOOPS void viscousCell(PassContext& ctx, ViscosityScratch& s, const CellRun& run) {
     CellBuffer& b = s.cell;
     ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;

@@ -25,6 +25,7 @@
 #include "material_table.h"
 #include "particle_store.h"
 #include "row_pipeline.h"
+#include "simd_dispatch.h"
 
 namespace fluid {
 namespace {
@@ -66,7 +67,7 @@ inline void densitySums(const CellBuffer& b, int n, float xi, float yi, float in
 }
 
 template <bool kUniformMass>
-void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
+FLUID_PAIR_LOOPS void relaxCell(PassContext& ctx, RelaxationScratch& s, const CellRun& run) {
     CellBuffer& b = s.cell;
     ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;

@@ -53,6 +53,7 @@
 #include "material_table.h"
 #include "parallel_loops.h"
 #include "particle_store.h"
+#include "simd_dispatch.h"
 
 namespace fluid {
 namespace {
@@ -89,7 +90,7 @@ Constants constantsOf(const PassContext& ctx) {
 }
 
 // (a): the multiplier of every particle of one cell.
-void lambdaCell(PassContext& ctx, const Constants& k, PositionBasedWorker& s, const CellRun& run,
+FLUID_PAIR_LOOPS void lambdaCell(PassContext& ctx, const Constants& k, PositionBasedWorker& s, const CellRun& run,
                 float* __restrict lambdaOut) {
     CellBuffer& b = s.cell;
     const ParticleStore& p = ctx.particles;
@@ -150,7 +151,7 @@ inline float artificialPressure(float u, const Constants& k) {
 
 // (b): the correction of every particle of one cell, and the pushes of its walls.
 template <bool kUniformMass, int kN>
-void deltaCell(PassContext& ctx, const Constants& k, PositionBasedWorker& s, const CellRun& run,
+FLUID_PAIR_LOOPS void deltaCell(PassContext& ctx, const Constants& k, PositionBasedWorker& s, const CellRun& run,
                const float* __restrict lambdaIn, Vec2* __restrict deltaOut) {
     CellBuffer& b = s.cell;
     const ParticleStore& p = ctx.particles;
@@ -216,7 +217,7 @@ void deltaCell(PassContext& ctx, const Constants& k, PositionBasedWorker& s, con
 
 // XSPH of one cell: new velocities from the old ones of the 3x3 block.
 template <bool kUniformMass>
-void xsphCell(PassContext& ctx, float c0, PositionBasedWorker& s, const CellRun& run, Vec2* __restrict out) {
+FLUID_PAIR_LOOPS void xsphCell(PassContext& ctx, float c0, PositionBasedWorker& s, const CellRun& run, Vec2* __restrict out) {
     CellBuffer& b = s.cell;
     const ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;
