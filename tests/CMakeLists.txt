@@ -22,6 +22,7 @@ add_executable(fluid-tests
   fluid/surface_test.cpp
   fluid/snapshot_test.cpp
   fluid/position_based_test.cpp
+  fluid/relaxation_reference_test.cpp
 )
 target_link_libraries(fluid-tests PRIVATE fluid Catch2::Catch2)
 # Tests may reach the library's internals (grid, lattice sums) to check them against references.
