@@ -133,6 +133,7 @@ void NeighborGrid::indexRows() {
     // Exact table: runs are in key order, i.e. row-major, so each row is a contiguous range. A wrapped
     // table has no such order; it is one "row" and the pipeline runs it on one thread.
     const std::size_t rows = exact_ ? static_cast<std::size_t>(rows_) : 1;
+    if (rowStart_.capacity() < rows + 1) rowStart_.reserve(2 * (rows + 1));  // a rising splash: no new block each row
     rowStart_.assign(rows + 1, 0);
     for (const CellRun& r : runs_) ++rowStart_[(exact_ ? static_cast<std::size_t>(r.cellY) : 0) + 1];
     for (std::size_t y = 0; y < rows; ++y) rowStart_[y + 1] += rowStart_[y];

@@ -9,6 +9,14 @@
 
 namespace fluid {
 
+/// v.resize(n), reserving twice n when it must grow: a later, fuller cell then finds room, and the
+/// step loop stops allocating soon after warm-up.
+template <class T>
+void resizeWithHeadroom(std::vector<T>& v, std::size_t n, const T& fill = T()) {
+    if (v.capacity() < n) v.reserve(2 * n);
+    v.resize(n, fill);
+}
+
 struct CellBuffer {
     std::vector<int> index;  ///< sorted particle index of each candidate, increasing
     std::vector<float> x, y;
@@ -27,6 +35,20 @@ struct CellBuffer {
             y[c] = p.y;
         }
         return static_cast<int>(std::lower_bound(index.begin(), index.end(), run.begin) - index.begin());
+    }
+
+    /// Appends dummy candidates far away (offset [m] beyond the first one in x, more than h from every
+    /// candidate) until x and y hold a multiple of `multiple` slots, so that a pair loop over them has no
+    /// remainder iterations; they weigh 0 in every kernel. index keeps the real candidates only. Returns
+    /// the padded count.
+    int padTo(int multiple, float offset) {
+        const std::size_t n = index.size();
+        const std::size_t m = static_cast<std::size_t>(multiple);
+        const std::size_t padded = n == 0 ? 0 : (n + m - 1) / m * m;
+        const float farX = n == 0 ? 0.0f : x[0] + offset, farY = n == 0 ? 0.0f : y[0];
+        resizeWithHeadroom(x, padded, farX);
+        resizeWithHeadroom(y, padded, farY);
+        return static_cast<int>(padded);
     }
 
     /// Writes the (updated) candidate positions back.

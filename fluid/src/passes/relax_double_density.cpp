@@ -32,6 +32,8 @@ namespace {
 
 // Below this distance (in h) a pair has no usable direction.
 constexpr float kCoincident = 1e-5f;
+// Pair loops run over a multiple of this many candidates (CellBuffer::padTo): one AVX2 vector.
+constexpr int kPairLoopPadding = 8;
 
 // max(a, b) written as a select: std::fmax's NaN rules keep GCC from vectorising the pair loops.
 inline float maxOf(float a, float b) { return a > b ? a : b; }
@@ -72,17 +74,20 @@ FLUID_PAIR_LOOPS void relaxCell(PassContext& ctx, RelaxationScratch& s, const Ce
     ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;
     const int self0 = b.gather(ctx.grid, run, p.position.data());
-    const int n = static_cast<int>(b.index.size());
-    if (!kUniformMass) {
-        s.mass.resize(static_cast<std::size_t>(n));
-        for (int c = 0; c < n; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
-    }
     const float h = ctx.radius, inverseH = 1.0f / h, dt2 = ctx.dt * ctx.dt;
+    const int real = static_cast<int>(b.index.size());
+    // Whole vectors only: the remainder iterations and their bookkeeping cost more than the dummies.
+    const int n = b.padTo(kPairLoopPadding, 64.0f * h);
+    if (!kUniformMass) {
+        resizeWithHeadroom(s.mass, static_cast<std::size_t>(n));
+        for (int c = 0; c < real; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
+        for (int c = real; c < n; ++c) s.mass[c] = 1.0f;  // dummies: any positive mass
+    }
     float* __restrict bx = b.x.data();
     float* __restrict by = b.y.data();
     BoundarySamples* walls = ctx.boundaries && !ctx.boundaries->empty() ? ctx.boundaries : nullptr;
-    s.distance.resize(static_cast<std::size_t>(n));
-    s.weight.resize(static_cast<std::size_t>(n));
+    resizeWithHeadroom(s.distance, static_cast<std::size_t>(n));
+    resizeWithHeadroom(s.weight, static_cast<std::size_t>(n));
     float* __restrict kr = s.distance.data();
     float* __restrict ku = s.weight.data();
     for (int a = run.begin; a < run.end; ++a) {
@@ -140,7 +145,7 @@ FLUID_PAIR_LOOPS void relaxCell(PassContext& ctx, RelaxationScratch& s, const Ce
         if (coincident > 0) {
             // Rare: separate each coincident pair by a fixed fraction of the spacing.
             const float push = 0.05f * ctx.spacing;
-            for (int c = 0; c < n; ++c) {
+            for (int c = 0; c < real; ++c) {
                 if (c == ci) continue;
                 const float dx = bx[c] - bx[ci], dy = by[c] - by[ci];
                 if (std::sqrt(dx * dx + dy * dy) >= kCoincident * h) continue;
