@@ -9,6 +9,13 @@
 
 namespace fluid {
 
+/// Pair loops run over a multiple of this many candidates (CellBuffer::padTo): one AVX2 vector. The
+/// remainder iterations of a loop over about 65 candidates and their bookkeeping cost more than the
+/// dummies: dam_break 50k, one thread, 87.7 -> 83.4 ns per particle and substep.
+constexpr int kPairLoopPadding = 8;
+/// Dummies sit this many h beyond the first candidate in x.
+constexpr float kPaddingOffset = 64.0f;
+
 /// v.resize(n), reserving twice n when it must grow: a later, fuller cell then finds room, and the
 /// step loop stops allocating soon after warm-up.
 template <class T>

@@ -32,8 +32,6 @@ namespace {
 
 // Below this distance (in h) a pair has no usable direction.
 constexpr float kCoincident = 1e-5f;
-// Pair loops run over a multiple of this many candidates (CellBuffer::padTo): one AVX2 vector.
-constexpr int kPairLoopPadding = 8;
 
 // max(a, b) written as a select: std::fmax's NaN rules keep GCC from vectorising the pair loops.
 inline float maxOf(float a, float b) { return a > b ? a : b; }
@@ -77,7 +75,7 @@ FLUID_PAIR_LOOPS void relaxCell(PassContext& ctx, RelaxationScratch& s, const Ce
     const float h = ctx.radius, inverseH = 1.0f / h, dt2 = ctx.dt * ctx.dt;
     const int real = static_cast<int>(b.index.size());
     // Whole vectors only: the remainder iterations and their bookkeeping cost more than the dummies.
-    const int n = b.padTo(kPairLoopPadding, 64.0f * h);
+    const int n = b.padTo(kPairLoopPadding, kPaddingOffset * h);
     if (!kUniformMass) {
         resizeWithHeadroom(s.mass, static_cast<std::size_t>(n));
         for (int c = 0; c < real; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
@@ -170,7 +168,7 @@ void relaxDoubleDensity(PassContext& ctx, std::vector<RelaxationScratch>& scratc
     });
 }
 
-void measureDensities(const Vec2* positions, int n, float radius, std::vector<float>& density,
+FLUID_PAIR_LOOPS void measureDensities(const Vec2* positions, int n, float radius, std::vector<float>& density,
                       std::vector<float>& nearDensity) {
     NeighborGrid grid;
     grid.build(positions, n, radius);

@@ -96,7 +96,7 @@ FLUID_PAIR_LOOPS void lambdaCell(PassContext& ctx, const Constants& k, PositionB
     const ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;
     const int self0 = b.gather(ctx.grid, run, p.position.data());
-    const int n = static_cast<int>(b.index.size());
+    const int n = b.padTo(kPairLoopPadding, kPaddingOffset * k.h);
     const float* __restrict bx = b.x.data();
     const float* __restrict by = b.y.data();
     const BoundarySamples* walls = ctx.boundaries && !ctx.boundaries->empty() ? ctx.boundaries : nullptr;
@@ -157,13 +157,16 @@ FLUID_PAIR_LOOPS void deltaCell(PassContext& ctx, const Constants& k, PositionBa
     const ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;
     const int self0 = b.gather(ctx.grid, run, p.position.data());
-    const int n = static_cast<int>(b.index.size());
+    const int real = static_cast<int>(b.index.size());
+    const int n = b.padTo(kPairLoopPadding, kPaddingOffset * k.h);
     const std::size_t un = static_cast<std::size_t>(n);
-    s.lambda.resize(un);
-    for (int c = 0; c < n; ++c) s.lambda[c] = lambdaIn[b.index[c]];
+    resizeWithHeadroom(s.lambda, un);
+    for (int c = 0; c < real; ++c) s.lambda[c] = lambdaIn[b.index[c]];
+    for (int c = real; c < n; ++c) s.lambda[c] = 0.0f;
     if (!kUniformMass) {
-        s.mass.resize(un);
-        for (int c = 0; c < n; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
+        resizeWithHeadroom(s.mass, un);
+        for (int c = 0; c < real; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
+        for (int c = real; c < n; ++c) s.mass[c] = 1.0f;  // dummies: any positive mass
     }
     const float* __restrict bx = b.x.data();
     const float* __restrict by = b.y.data();
@@ -202,7 +205,7 @@ FLUID_PAIR_LOOPS void deltaCell(PassContext& ctx, const Constants& k, PositionBa
         }
         if (close > 1.5f) {
             // Rare: besides its own slot, a candidate sits on this particle; move apart along a fixed direction.
-            for (int c = 0; c < n; ++c) {
+            for (int c = 0; c < real; ++c) {
                 if (c == ci) continue;
                 const float dx = bx[c] - xi, dy = by[c] - yi;
                 if (std::sqrt(dx * dx + dy * dy) >= tiny) continue;
@@ -222,18 +225,21 @@ FLUID_PAIR_LOOPS void xsphCell(PassContext& ctx, float c0, PositionBasedWorker& 
     const ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;
     const int self0 = b.gather(ctx.grid, run, p.position.data());
-    const int n = static_cast<int>(b.index.size());
+    const int real = static_cast<int>(b.index.size());
+    const int n = b.padTo(kPairLoopPadding, kPaddingOffset * ctx.radius);
     const std::size_t un = static_cast<std::size_t>(n);
-    s.vx.resize(un);
-    s.vy.resize(un);
-    for (int c = 0; c < n; ++c) {
+    resizeWithHeadroom(s.vx, un);
+    resizeWithHeadroom(s.vy, un);
+    for (int c = 0; c < real; ++c) {
         const Vec2 v = p.velocity[b.index[c]];
         s.vx[c] = v.x;
         s.vy[c] = v.y;
     }
+    for (int c = real; c < n; ++c) s.vx[c] = s.vy[c] = 0.0f;
     if (!kUniformMass) {
-        s.mass.resize(un);
-        for (int c = 0; c < n; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
+        resizeWithHeadroom(s.mass, un);
+        for (int c = 0; c < real; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
+        for (int c = real; c < n; ++c) s.mass[c] = 1.0f;
     }
     const float* __restrict bx = b.x.data();
     const float* __restrict by = b.y.data();
