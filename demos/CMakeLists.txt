@@ -16,6 +16,7 @@ add_library(scenes STATIC
   scenes/surge_front.cpp
   scenes/scene.cpp
   scenes/scene_registry.cpp
+  scenes/scene_flags.cpp
   scenes/dam_break.cpp
   scenes/pool_at_rest.cpp
   scenes/body_queries.cpp

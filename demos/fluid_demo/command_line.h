@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "scenes/scene_options.h"
+
 namespace fluid_demo {
 
 /// Everything the command line can set. -1 / empty = not given (the scene's default).
@@ -12,21 +14,9 @@ struct DemoOptions {
     bool json = false;
     std::string scene = "dam_break";
     int steps = -1;        ///< frames to run; -1 = the scene's default
-    float dt = 1.0f / 60.0f;
-    int substeps = 0;      ///< 0 = adaptive
-    int particles = 0;     ///< 0 = the scene's default
-    int threads = 1;
-    int crates = -1;       ///< crates of scenes with crates; -1 = the scene's default
-    float stiffnessScale = 1.0f;  ///< factor on the solver's automatic stiffness
-    bool noSprings = false;  ///< --no-springs: spring objects become plain fluid
-    int projection = -1;     ///< --projection: 1 on, 0 off, -1 the solver's choice
+    scenes::SceneOptions sceneOptions;  ///< --particles, --threads, --dt, --preset, ...: the scene flags (scenes/scene_flags.h)
     std::string framesDir; ///< empty = no images
     int every = 1;         ///< write an image every N steps
-    std::string preset;    ///< "fast", "balanced" or "accurate" (fluid::solverPreset); empty = SolverDef defaults
-    std::string pressure;  ///< --pressure: a PressureMethod's name; empty = the preset's (or SolverDef's) method
-    int iterations = 0;    ///< --iterations: relaxation iterations per substep of the method; 0 = the solver's
-    float cohesion = -1.0f;   ///< --cohesion: the water's MaterialDef::cohesion; -1 = the scene's
-    float nearRatio = -1.0f;  ///< --near-ratio: the water's MaterialDef::nearStiffnessRatio; -1 = the scene's
 };
 
 /// Outcome of parsing: ok, or the message for stderr (fluid-demo then exits with status 2).

@@ -7,7 +7,6 @@
 #include "command_line.h"
 #include "frame_writer.h"
 #include "run_report.h"
-#include "scenes/pressure_method_name.h"
 #include "scenes/scene_registry.h"
 #include "step_stats.h"
 
@@ -16,25 +15,6 @@ namespace {
 constexpr int kExitRuntimeError = 1;
 constexpr int kExitUsage = 2;
 constexpr int kProgressEvery = 10;
-
-scenes::SceneOptions sceneOptions(const fluid_demo::DemoOptions& o) {
-    scenes::SceneOptions s;
-    s.particles = o.particles;
-    s.dt = o.dt;
-    s.substeps = o.substeps;
-    s.threads = o.threads;
-    s.crates = o.crates;
-    s.noSprings = o.noSprings;
-    s.stiffnessScale = o.stiffnessScale;
-    s.preset = o.preset;
-    s.projection = o.projection;
-    fluid::PressureMethod method;
-    if (scenes::pressureMethodFromName(o.pressure.c_str(), method)) s.pressureMethod = method;
-    s.iterations = o.iterations;
-    s.waterCohesion = o.cohesion;
-    s.waterNearRatio = o.nearRatio;
-    return s;
-}
 
 }  // namespace
 
@@ -54,7 +34,7 @@ int main(int argc, char** argv) {
         return 0;
     }
 
-    fluid::Result<std::unique_ptr<scenes::Scene>> created = scenes::createScene(options.scene, sceneOptions(options));
+    fluid::Result<std::unique_ptr<scenes::Scene>> created = scenes::createScene(options.scene, options.sceneOptions);
     if (!created) {
         std::fprintf(stderr, "fluid-demo: cannot create scene %s: %s\n", options.scene.c_str(),
                      created.status.message().c_str());
@@ -78,7 +58,7 @@ int main(int argc, char** argv) {
     }
 
     std::fprintf(stderr, "fluid-demo: scene %s, %d particles, %d steps of %.6g s\n", scene.name(),
-                 scene.world().particleCount(), steps, double(options.dt));
+                 scene.world().particleCount(), steps, double(options.sceneOptions.dt));
     fluid_demo::StepStats stats;
     for (int i = 1; i <= steps && error.empty(); ++i) {
         const fluid::Status status = scene.step();

@@ -30,11 +30,11 @@ std::string jsonReport(const scenes::Scene& scene, const DemoOptions& options, c
     json.key("substeps").integer(stats.lastSubsteps());
     json.key("substeps_max").integer(stats.maxSubsteps());
     json.key("substeps_mean").number(stats.meanSubsteps());
-    json.key("threads").integer(options.threads);
-    if (options.preset.empty()) {
+    json.key("threads").integer(options.sceneOptions.threads);
+    if (options.sceneOptions.preset.empty()) {
         json.key("preset").null();
     } else {
-        json.key("preset").string(options.preset);
+        json.key("preset").string(options.sceneOptions.preset);
     }
     const fluid::SolverDef& solver = scene.world().def().solver;
     json.key("pressure_method").string(scenes::pressureMethodName(solver.pressureMethod));
@@ -64,7 +64,7 @@ std::string textReport(const scenes::Scene& scene, const DemoOptions& options, c
                   "  finite %s, escaped %d (max over steps), max speed %.3f m/s, mean interior density error %.4f\n"
                   "  bodies %d, inside bodies %d (max over steps), springs %d\n",
                   scene.name(), scene.world().particleCount(), stats.steps(), double(scene.options().dt),
-                  options.threads, stats.medianMilliseconds(), stats.lastSubsteps(), stats.maxSubsteps(),
+                  options.sceneOptions.threads, stats.medianMilliseconds(), stats.lastSubsteps(), stats.maxSubsteps(),
                   stats.meanSubsteps(), nsPerParticleSubstep(scene, stats), m.finite() ? "yes" : "NO",
                   m.maxEscaped(), m.maxSpeed(), m.densityError().mean, scene.bodyCount(), scene.maxInsideBodies(),
                   scene.world().springCount());

@@ -7,13 +7,13 @@
 #include <cstdlib>
 
 #include "scenes/parse_number.h"
+#include "scenes/scene_flags.h"
 #include "scenes/scene_registry.h"
 
 namespace viewer {
 namespace {
 
 using scenes::parseInt;
-using scenes::parsePositive;
 
 // "WxH" with both sides from 64 to 8192 pixels.
 bool parseWindowSize(const std::string& text, int& width, int& height) {
@@ -31,10 +31,6 @@ std::string viewerHelpText() {
         "\n"
         "  --list            print the scene names, one per line, and exit\n"
         "  --scene NAME      scene to open (default dam_break)\n"
-        "  --particles N     about N particles, N > 0 (default: the scene's)\n"
-        "  --threads T       threads of the fluid step, 1 <= T <= 256 (default 1)\n"
-        "  --substeps K      substeps per frame, K >= 0; 0 = the solver's adaptive choice (default 0)\n"
-        "  --dt S            frame length in seconds, S > 0 (default 1/60)\n"
         "  --color MODE      particle colours: speed, density or material (default speed)\n"
         "  --window WxH      window size in pixels, 64..8192 each (default 960x640)\n"
         "  --frames N        run N >= 1 frames, then exit (default: until closed)\n"
@@ -43,6 +39,8 @@ std::string viewerHelpText() {
         "  --press KEYS      press these keys before the first frame: space n r t c q, < and > for the\n"
         "                    arrows (e.g. --press '>>t': two scenes on, then two threads)\n"
         "  --help            print this text and exit\n"
+        "scene set-up, as in fluid-demo:\n" +
+        scenes::sceneFlagsHelp() +
         "\n"
         "keys: space pause/resume, n one step while paused, r reset, left/right or tab/shift-tab\n"
         "previous/next scene, t threads 1 <-> 2, c colour mode, escape or q quit.\n"
@@ -72,11 +70,11 @@ ViewerParseResult parseViewerCommandLine(int argc, char** argv) {
             flag = flag.substr(0, equals);
             hasInlineValue = true;
         }
-        const bool takesValue = flag == "--scene" || flag == "--particles" || flag == "--threads" ||
-                                flag == "--substeps" || flag == "--dt" || flag == "--color" ||
+        const bool takesValue = scenes::sceneFlagTakesValue(flag) || flag == "--scene" || flag == "--color" ||
                                 flag == "--window" || flag == "--frames" || flag == "--screenshot" ||
                                 flag == "--press";
-        const bool isSwitch = flag == "--help" || flag == "-h" || flag == "--list" || flag == "--software";
+        const bool isSwitch = scenes::isSceneSwitch(flag) || flag == "--help" || flag == "-h" || flag == "--list" ||
+                              flag == "--software";
         if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
         if (isSwitch && hasInlineValue) return fail(flag + " takes no value");
         if (takesValue && !hasInlineValue) {
@@ -84,7 +82,10 @@ ViewerParseResult parseViewerCommandLine(int argc, char** argv) {
             value = argv[++i];
         }
 
-        scenes::SceneOptions& s = o.sceneOptions;
+        std::string error;
+        const scenes::SceneFlag sceneFlag = scenes::parseSceneFlag(flag, value, o.sceneOptions, error);
+        if (sceneFlag == scenes::SceneFlag::invalid) return fail(error);
+        if (sceneFlag == scenes::SceneFlag::parsed) continue;
         if (flag == "--help" || flag == "-h") {
             o.help = true;
         } else if (flag == "--list") {
@@ -94,17 +95,6 @@ ViewerParseResult parseViewerCommandLine(int argc, char** argv) {
         } else if (flag == "--scene") {
             if (!scenes::findScene(value)) return fail("--scene: unknown scene '" + value + "' (see --list)");
             o.scene = value;
-        } else if (flag == "--particles") {
-            if (!parseInt(value, 1, INT_MAX, s.particles))
-                return fail("--particles must be an integer > 0 (got " + value + ")");
-        } else if (flag == "--threads") {
-            if (!parseInt(value, 1, 256, s.threads))
-                return fail("--threads must be an integer from 1 to 256 (got " + value + ")");
-        } else if (flag == "--substeps") {
-            if (!parseInt(value, 0, INT_MAX, s.substeps))
-                return fail("--substeps must be an integer >= 0, 0 = adaptive (got " + value + ")");
-        } else if (flag == "--dt") {
-            if (!parsePositive(value, s.dt)) return fail("--dt must be a positive number of seconds (got " + value + ")");
         } else if (flag == "--color") {
             if (!colorModeFromName(value.c_str(), o.color))
                 return fail("--color must be speed, density or material (got " + value + ")");

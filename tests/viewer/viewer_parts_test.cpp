@@ -87,7 +87,9 @@ TEST_CASE("the command line takes fluid-demo's scene flags and rejects bad value
     const viewer::ViewerParseResult good = parse({"--scene", "jelly_drop", "--particles=3000", "--threads", "2",
                                                   "--substeps", "8", "--dt", "0.01", "--window", "1280x720",
                                                   "--frames", "5", "--screenshot", "a.png", "--color", "density",
-                                                  "--press", "> t"});
+                                                  "--press", "> t", "--preset", "fast", "--projection=on",
+                                                  "--pressure", "positionBased", "--iterations", "3", "--cohesion", "0",
+                                                  "--near-ratio", "0.05", "--crates", "4", "--no-springs"});
     REQUIRE(good.ok);
     CHECK(good.options.scene == "jelly_drop");
     CHECK(good.options.sceneOptions.particles == 3000);
@@ -100,6 +102,16 @@ TEST_CASE("the command line takes fluid-demo's scene flags and rejects bad value
     CHECK(good.options.screenshot == "a.png");
     CHECK(good.options.color == viewer::ColorMode::density);
     CHECK(good.options.press == "> t");
+    // The scene flags fluid-demo takes (scenes/scene_flags.h), parsed by the same code.
+    const scenes::SceneOptions& so = good.options.sceneOptions;
+    CHECK(so.preset == "fast");
+    CHECK(so.projection == 1);
+    CHECK(so.pressureMethod == fluid::PressureMethod::positionBased);
+    CHECK(so.iterations == 3);
+    CHECK(so.waterCohesion == 0.0f);
+    CHECK(so.waterNearRatio == 0.05f);
+    CHECK(so.crates == 4);
+    CHECK(so.noSprings);
 
     const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
         {{"--particles", "0"}, "--particles"}, {{"--threads", "300"}, "--threads"},
@@ -109,6 +121,10 @@ TEST_CASE("the command line takes fluid-demo's scene flags and rejects bad value
         {{"--scene", "nope"}, "--scene"},      {{"--color", "red"}, "--color"},
         {{"--frames"}, "--frames"},            {{"--bogus"}, "--bogus"},
         {{"--software=1"}, "--software"},      {{"--press", "x"}, "--press"},
+        {{"--preset", "quick"}, "--preset"},   {{"--projection", "yes"}, "--projection"},
+        {{"--pressure", "sph"}, "--pressure"}, {{"--iterations", "0"}, "--iterations"},
+        {{"--cohesion", "2"}, "--cohesion"},   {{"--near-ratio", "-1"}, "--near-ratio"},
+        {{"--no-springs=1"}, "--no-springs"},  {{"--crates", "-2"}, "--crates"},
     };
     for (const auto& [args, flag] : bad) {
         const viewer::ViewerParseResult r = parse(args);
