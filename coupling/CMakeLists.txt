@@ -4,6 +4,7 @@ add_library(coupling
   src/coupled_world.cpp
   src/solid_pieces.cpp
   src/fixture_contact.cpp
+  src/point_distance.cpp
   src/body_impulses.cpp
   src/body_forces.cpp
   src/contact_log.cpp

@@ -43,9 +43,10 @@ add_executable(coupling-tests
   coupling/world_test.cpp
   coupling/springs_coupling_test.cpp
   coupling/events_test.cpp
+  coupling/point_distance_test.cpp
 )
 target_link_libraries(coupling-tests PRIVATE coupling Catch2::Catch2)
-target_include_directories(coupling-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(coupling-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/coupling/src)
 catch_discover_tests(coupling-tests)
 
 # A game project builds against the installed package.
