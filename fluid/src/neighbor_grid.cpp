@@ -139,6 +139,23 @@ void NeighborGrid::indexRows() {
     for (std::size_t y = 0; y < rows; ++y) rowStart_[y + 1] += rowStart_[y];
 }
 
+int NeighborGrid::candidateRanges(std::int32_t cellX, std::int32_t cellY, int begin[3], int end[3]) const {
+    if (!exact_) return -1;
+    const std::int64_t x0 = std::max<std::int64_t>(cellX - 1, 0);
+    const std::int64_t x1 = std::min<std::int64_t>(cellX + 1, width_ - 1);
+    int count = 0;
+    for (std::int64_t y = std::int64_t(cellY) - 1; y <= std::int64_t(cellY) + 1; ++y) {
+        if (y < 0 || y >= rows_) continue;
+        const std::uint32_t a = bucketStart_[static_cast<std::size_t>(keyOf(x0, y))];
+        const std::uint32_t b = bucketStart_[static_cast<std::size_t>(keyOf(x1, y)) + 1];
+        if (b <= a) continue;
+        begin[count] = static_cast<int>(a);
+        end[count] = static_cast<int>(b);
+        ++count;
+    }
+    return count;
+}
+
 void NeighborGrid::gatherCandidates(std::int32_t cellX, std::int32_t cellY, std::vector<int>& out) const {
     if (exact_) {
         // Three contiguous key runs, one per row; clipped to the table's rows and width.

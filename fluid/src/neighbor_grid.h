@@ -48,6 +48,9 @@ public:
     /// Appends to out every sorted particle index in the 3x3 cells around (cellX, cellY), in
     /// increasing index order.
     void gatherCandidates(std::int32_t cellX, std::int32_t cellY, std::vector<int>& out) const;
+    /// The same candidates as up to three ranges of sorted indices [begin[k], end[k]), increasing and
+    /// disjoint, when exact() (one per row of the block; returns how many); -1 when the table wrapped.
+    int candidateRanges(std::int32_t cellX, std::int32_t cellY, int begin[3], int end[3]) const;
     /// True when the table did not wrap (every key holds one cell).
     bool exact() const { return exact_; }
     /// Appends every sorted particle index whose cell overlaps the box grown by margin [m].

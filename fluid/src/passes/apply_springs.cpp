@@ -41,7 +41,7 @@ void formViscoelasticSprings(PassContext& ctx, SpringStore& springs, CellBuffer&
         for (int a = run.begin; a < run.end && !any; ++a) any = mt.def(p.material[a]).springStiffness > 0.0f;
         if (!any) continue;
         const int self0 = cell.gather(ctx.grid, run, p.position.data());
-        const int n = static_cast<int>(cell.index.size());
+        const int n = cell.count;
         for (int a = run.begin; a < run.end; ++a) {
             const MaterialId m = p.material[a];
             const MaterialDef& def = mt.def(m);

@@ -26,13 +26,13 @@ FLUID_PAIR_LOOPS void viscousCell(PassContext& ctx, ViscosityScratch& s, const C
     ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;
     const int self0 = b.gather(ctx.grid, run, p.position.data());
-    const int n = static_cast<int>(b.index.size());
+    const int n = b.count;
     const std::size_t un = static_cast<std::size_t>(n);
-    s.vx.resize(un);
-    s.vy.resize(un);
-    s.sigma.resize(un);
-    s.beta.resize(un);
-    s.mass.resize(un);
+    ensureSize(s.vx, un);
+    ensureSize(s.vy, un);
+    ensureSize(s.sigma, un);
+    ensureSize(s.beta, un);
+    ensureSize(s.mass, un);
     for (int c = 0; c < n; ++c) {
         const int j = b.index[c];
         const MaterialId m = p.material[j];

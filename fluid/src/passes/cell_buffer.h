@@ -16,52 +16,82 @@ constexpr int kPairLoopPadding = 8;
 /// Dummies sit this many h beyond the first candidate in x.
 constexpr float kPaddingOffset = 64.0f;
 
-/// v.resize(n), reserving twice n when it must grow: a later, fuller cell then finds room, and the
-/// step loop stops allocating soon after warm-up.
+/// Makes v at least n long (never shorter), reserving twice n when it must grow: a later, fuller cell
+/// then finds room, the step loop stops allocating soon after warm-up, and a cell smaller than the
+/// largest so far costs no resize (vector::resize would fill every slot it adds back).
 template <class T>
-void resizeWithHeadroom(std::vector<T>& v, std::size_t n, const T& fill = T()) {
+void ensureSize(std::vector<T>& v, std::size_t n) {
+    if (v.size() >= n) return;
     if (v.capacity() < n) v.reserve(2 * n);
-    v.resize(n, fill);
+    v.resize(n);
 }
 
+/// The candidates of one cell's 3x3 block. The columns are at least `count` (x and y: `padded`) long;
+/// slots beyond are stale.
 struct CellBuffer {
+    int count = 0;           ///< candidates
+    int padded = 0;          ///< count rounded up by padTo() (count until then)
     std::vector<int> index;  ///< sorted particle index of each candidate, increasing
     std::vector<float> x, y;
 
     /// Collects the candidates of a cell's 3x3 block and copies their positions; returns the
     /// candidate slot of the run's first particle (the run's particles follow it in order).
     int gather(const NeighborGrid& grid, const CellRun& run, const Vec2* positions) {
-        index.clear();
-        grid.gatherCandidates(run.cellX, run.cellY, index);
-        const std::size_t n = index.size();
-        x.resize(n);
-        y.resize(n);
-        for (std::size_t c = 0; c < n; ++c) {
+        int begin[3], end[3];
+        const int ranges = grid.candidateRanges(run.cellX, run.cellY, begin, end);
+        if (ranges < 0) {  // a wrapped table: filtered candidates
+            wrapped_.clear();
+            grid.gatherCandidates(run.cellX, run.cellY, wrapped_);
+            count = static_cast<int>(wrapped_.size());
+            reserveColumns();
+            for (int c = 0; c < count; ++c) index[c] = wrapped_[static_cast<std::size_t>(c)];
+        } else {
+            count = 0;
+            for (int k = 0; k < ranges; ++k) count += end[k] - begin[k];
+            reserveColumns();
+            int c = 0;
+            for (int k = 0; k < ranges; ++k)
+                for (int j = begin[k]; j < end[k]; ++j) index[c++] = j;
+        }
+        padded = count;
+        int self0 = 0;
+        for (int c = 0; c < count; ++c) {
             const Vec2 p = positions[index[c]];
             x[c] = p.x;
             y[c] = p.y;
+            self0 += index[c] < run.begin ? 1 : 0;
         }
-        return static_cast<int>(std::lower_bound(index.begin(), index.end(), run.begin) - index.begin());
+        return self0;
     }
 
-    /// Appends dummy candidates far away (offset [m] beyond the first one in x, more than h from every
+    /// Adds dummy candidates far away (offset [m] beyond the first one in x, more than h from every
     /// candidate) until x and y hold a multiple of `multiple` slots, so that a pair loop over them has no
-    /// remainder iterations; they weigh 0 in every kernel. index keeps the real candidates only. Returns
-    /// the padded count.
+    /// remainder iterations; they weigh 0 in every kernel. index and count keep the real candidates only.
+    /// Returns the padded count.
     int padTo(int multiple, float offset) {
-        const std::size_t n = index.size();
-        const std::size_t m = static_cast<std::size_t>(multiple);
-        const std::size_t padded = n == 0 ? 0 : (n + m - 1) / m * m;
-        const float farX = n == 0 ? 0.0f : x[0] + offset, farY = n == 0 ? 0.0f : y[0];
-        resizeWithHeadroom(x, padded, farX);
-        resizeWithHeadroom(y, padded, farY);
-        return static_cast<int>(padded);
+        padded = count == 0 ? 0 : (count + multiple - 1) / multiple * multiple;
+        const float farX = count == 0 ? 0.0f : x[0] + offset, farY = count == 0 ? 0.0f : y[0];
+        for (int c = count; c < padded; ++c) {
+            x[c] = farX;
+            y[c] = farY;
+        }
+        return padded;
     }
 
     /// Writes the (updated) candidate positions back.
     void scatter(Vec2* positions) const {
-        const std::size_t n = index.size();
-        for (std::size_t c = 0; c < n; ++c) positions[index[c]] = Vec2{x[c], y[c]};
+        for (int c = 0; c < count; ++c) positions[index[c]] = Vec2{x[c], y[c]};
+    }
+
+private:
+    std::vector<int> wrapped_;  // gather() on a wrapped table
+
+    // Room for count candidates, and for padding to a whole vector.
+    void reserveColumns() {
+        const std::size_t n = static_cast<std::size_t>(count) + kPairLoopPadding;
+        ensureSize(index, n);
+        ensureSize(x, n);
+        ensureSize(y, n);
     }
 };
 

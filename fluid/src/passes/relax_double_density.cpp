@@ -73,19 +73,19 @@ FLUID_PAIR_LOOPS void relaxCell(PassContext& ctx, RelaxationScratch& s, const Ce
     const MaterialTable& mt = ctx.materials;
     const int self0 = b.gather(ctx.grid, run, p.position.data());
     const float h = ctx.radius, inverseH = 1.0f / h, dt2 = ctx.dt * ctx.dt;
-    const int real = static_cast<int>(b.index.size());
+    const int real = b.count;
     // Whole vectors only: the remainder iterations and their bookkeeping cost more than the dummies.
     const int n = b.padTo(kPairLoopPadding, kPaddingOffset * h);
     if (!kUniformMass) {
-        resizeWithHeadroom(s.mass, static_cast<std::size_t>(n));
+        ensureSize(s.mass, static_cast<std::size_t>(n));
         for (int c = 0; c < real; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
         for (int c = real; c < n; ++c) s.mass[c] = 1.0f;  // dummies: any positive mass
     }
     float* __restrict bx = b.x.data();
     float* __restrict by = b.y.data();
     BoundarySamples* walls = ctx.boundaries && !ctx.boundaries->empty() ? ctx.boundaries : nullptr;
-    resizeWithHeadroom(s.distance, static_cast<std::size_t>(n));
-    resizeWithHeadroom(s.weight, static_cast<std::size_t>(n));
+    ensureSize(s.distance, static_cast<std::size_t>(n));
+    ensureSize(s.weight, static_cast<std::size_t>(n));
     float* __restrict kr = s.distance.data();
     float* __restrict ku = s.weight.data();
     for (int a = run.begin; a < run.end; ++a) {
@@ -180,7 +180,7 @@ FLUID_PAIR_LOOPS void measureDensities(const Vec2* positions, int n, float radiu
     const float inverseH = 1.0f / radius;
     for (const CellRun& run : grid.runs()) {
         const int self0 = cell.gather(grid, run, sorted.data());
-        const int count = static_cast<int>(cell.index.size());
+        const int count = cell.count;
         for (int a = run.begin; a < run.end; ++a) {
             const int ci = self0 + (a - run.begin);
             const int original = grid.order()[a];

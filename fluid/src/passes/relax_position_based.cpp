@@ -157,14 +157,14 @@ FLUID_PAIR_LOOPS void deltaCell(PassContext& ctx, const Constants& k, PositionBa
     const ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;
     const int self0 = b.gather(ctx.grid, run, p.position.data());
-    const int real = static_cast<int>(b.index.size());
+    const int real = b.count;
     const int n = b.padTo(kPairLoopPadding, kPaddingOffset * k.h);
     const std::size_t un = static_cast<std::size_t>(n);
-    resizeWithHeadroom(s.lambda, un);
+    ensureSize(s.lambda, un);
     for (int c = 0; c < real; ++c) s.lambda[c] = lambdaIn[b.index[c]];
     for (int c = real; c < n; ++c) s.lambda[c] = 0.0f;
     if (!kUniformMass) {
-        resizeWithHeadroom(s.mass, un);
+        ensureSize(s.mass, un);
         for (int c = 0; c < real; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
         for (int c = real; c < n; ++c) s.mass[c] = 1.0f;  // dummies: any positive mass
     }
@@ -225,11 +225,11 @@ FLUID_PAIR_LOOPS void xsphCell(PassContext& ctx, float c0, PositionBasedWorker& 
     const ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;
     const int self0 = b.gather(ctx.grid, run, p.position.data());
-    const int real = static_cast<int>(b.index.size());
+    const int real = b.count;
     const int n = b.padTo(kPairLoopPadding, kPaddingOffset * ctx.radius);
     const std::size_t un = static_cast<std::size_t>(n);
-    resizeWithHeadroom(s.vx, un);
-    resizeWithHeadroom(s.vy, un);
+    ensureSize(s.vx, un);
+    ensureSize(s.vy, un);
     for (int c = 0; c < real; ++c) {
         const Vec2 v = p.velocity[b.index[c]];
         s.vx[c] = v.x;
@@ -237,7 +237,7 @@ FLUID_PAIR_LOOPS void xsphCell(PassContext& ctx, float c0, PositionBasedWorker& 
     }
     for (int c = real; c < n; ++c) s.vx[c] = s.vy[c] = 0.0f;
     if (!kUniformMass) {
-        resizeWithHeadroom(s.mass, un);
+        ensureSize(s.mass, un);
         for (int c = 0; c < real; ++c) s.mass[c] = mt.mass[p.material[b.index[c]]];
         for (int c = real; c < n; ++c) s.mass[c] = 1.0f;
     }
