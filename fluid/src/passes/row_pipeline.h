@@ -41,8 +41,15 @@ private:
     std::size_t capacity_ = 0;
     std::atomic<int> nextRow_{0};
 
+    // Cells a thread finishes between two stores of its progress. Each store sends the line to the
+    // thread waiting on it (a cache-line round trip between this machine's two cores took 120-510 ns
+    // in a ping-pong test, against about 600 ns of work per cell), so rows report in batches, and a
+    // reader keeps the last value it saw and reads again only when that is not far enough.
+    static constexpr int kPublishEvery = 4;
+
     void reset(const NeighborGrid& grid);
-    void waitFor(int row, int x) const;
+    /// Waits until row's progress reaches x; returns the progress seen (>= x).
+    int waitFor(int row, int x) const;
 };
 
 inline void RowPipeline::reset(const NeighborGrid& grid) {
@@ -61,12 +68,14 @@ inline void RowPipeline::reset(const NeighborGrid& grid) {
     nextRow_.store(0, std::memory_order_relaxed);
 }
 
-inline void RowPipeline::waitFor(int row, int x) const {
-    if (row < 0) return;
+inline int RowPipeline::waitFor(int row, int x) const {
+    if (row < 0) return kDone;
     int spins = 0;
-    while (progress_[static_cast<std::size_t>(row)].x.load(std::memory_order_acquire) < x) {
+    int seen;
+    while ((seen = progress_[static_cast<std::size_t>(row)].x.load(std::memory_order_acquire)) < x) {
         if (++spins > 64) std::this_thread::yield();
     }
+    return seen;
 }
 
 template <class F>
@@ -81,14 +90,20 @@ void RowPipeline::run(TaskSystem& tasks, const NeighborGrid& grid, F&& cellFn) {
     auto task = [&](int, int, int worker) {
         for (int y = nextRow_.fetch_add(1, std::memory_order_relaxed); y < rows;
              y = nextRow_.fetch_add(1, std::memory_order_relaxed)) {
-            const int end = grid.rowBegin(y + 1);
-            for (int k = grid.rowBegin(y); k < end; ++k) {
+            const int begin = grid.rowBegin(y), end = grid.rowBegin(y + 1);
+            int seenBelow = INT_MIN, seenTwoBelow = INT_MIN;  // progress last read (it only grows)
+            for (int k = begin; k < end; ++k) {
                 const CellRun& r = runs[static_cast<std::size_t>(k)];
-                waitFor(y - 1, r.cellX + 2);
-                waitFor(y - 2, r.cellX + 2);
+                const int need = r.cellX + 2;
+                if (seenBelow < need) seenBelow = waitFor(y - 1, need);
+                if (seenTwoBelow < need) seenTwoBelow = waitFor(y - 2, need);
                 cellFn(r, worker);
-                progress_[static_cast<std::size_t>(y)].x.store(
-                    k + 1 < end ? runs[static_cast<std::size_t>(k) + 1].cellX - 1 : kDone, std::memory_order_release);
+                // A stale (lower) progress only makes the row above wait longer: still exact.
+                if (k + 1 == end)
+                    progress_[static_cast<std::size_t>(y)].x.store(kDone, std::memory_order_release);
+                else if ((k - begin) % kPublishEvery == kPublishEvery - 1)
+                    progress_[static_cast<std::size_t>(y)].x.store(runs[static_cast<std::size_t>(k) + 1].cellX - 1,
+                                                                   std::memory_order_release);
             }
         }
     };
