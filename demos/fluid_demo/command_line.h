@@ -14,7 +14,7 @@ struct DemoOptions {
     bool json = false;
     std::string scene = "dam_break";
     int steps = -1;        ///< frames to run; -1 = the scene's default
-    scenes::SceneOptions sceneOptions;  ///< --particles, --threads, --dt, --preset, ...: the scene flags (scenes/scene_flags.h)
+    scenes::SceneOptions sceneOptions;  ///< the scene flags: --particles, --threads, --dt, ... (scenes/scene_flags.h)
     std::string framesDir; ///< empty = no images
     int every = 1;         ///< write an image every N steps
 };

@@ -220,7 +220,8 @@ FLUID_PAIR_LOOPS void deltaCell(PassContext& ctx, const Constants& k, PositionBa
 
 // XSPH of one cell: new velocities from the old ones of the 3x3 block.
 template <bool kUniformMass>
-FLUID_PAIR_LOOPS void xsphCell(PassContext& ctx, float c0, PositionBasedWorker& s, const CellRun& run, Vec2* __restrict out) {
+FLUID_PAIR_LOOPS void xsphCell(PassContext& ctx, float c0, PositionBasedWorker& s, const CellRun& run,
+                               Vec2* __restrict out) {
     CellBuffer& b = s.cell;
     const ParticleStore& p = ctx.particles;
     const MaterialTable& mt = ctx.materials;
