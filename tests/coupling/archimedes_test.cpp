@@ -62,15 +62,18 @@ TEST_CASE("Archimedes: boxes of density ratio 0.3, 0.5, 0.7 float with that shar
     const float ratio = GENERATE(0.3f, 0.5f, 0.7f);
     Tank t(ratio);
     for (int k = 0; k < 360; ++k) REQUIRE(t.s.coupled->step(1.0f / 60.0f));  // 6 s to settle
+    // Averaged over 6 s: the 1 s means of the r = 0.3 box wander between 0.30 and 0.36 with the surface
+    // waves, and a 2 s window read 0.307 to 0.355 depending on the build's rounding (SSE2, AVX2, the
+    // sanitizers' instrumented code).
     double sum = 0.0;
-    const int frames = 120;
+    const int frames = 360;
     for (int k = 0; k < frames; ++k) {
         REQUIRE(t.s.coupled->step(1.0f / 60.0f));
         const float bottom = t.box->GetPosition().y - kHalfHeight;
         sum += std::clamp((t.surface() - bottom) / (2.0f * kHalfHeight), 0.0f, 1.0f);
     }
     const double submerged = sum / frames;
-    // Measured: 0.341, 0.498, 0.708 (the defaults: 0.04, 0.20, 0.39 in this tank).
+    // Measured over 2 s: 0.341, 0.498, 0.708 (the defaults: 0.04, 0.20, 0.39 in this tank).
     INFO("density ratio " << ratio << ": submerged fraction " << submerged << ", angle " << t.box->GetAngle());
     CHECK(submerged == Approx(ratio).margin(0.05));
     CHECK(std::fabs(t.box->GetAngle()) < 0.1f);

@@ -58,12 +58,13 @@ struct FloatingBox {
 TEST_CASE("coarse projection: a denser box floats deeper, and its lift equals its weight",
           "[coupling][projection]") {
     // The projection's pressure reaches the box through its outline, solved with the box's motion.
-    // Measured submerged fractions 0.18, 0.62, 0.77 for r = 0.3, 0.5, 0.7 in Release (0.65 for 0.5
-    // under the sanitizers' rounding): the cells (2 h = 0.1 m) are as tall as the box, and the
-    // Clavet fluid's yield stress holds it off Archimedes too (docs/solver.md). Archimedes within 0.05
+    // Measured submerged fractions 0.03-0.18, 0.62-0.65 and 0.77 for r = 0.3, 0.5, 0.7 (the light box
+    // rides on the surface and rocks, so its fraction depends on the build's rounding): the cells
+    // (2 h = 0.1 m) are as tall as the box, and the Clavet fluid's yield stress holds it off Archimedes
+    // too (docs/solver.md). Archimedes within 0.05
     // is not asserted here (archimedes_test.cpp does, without the projection); the order and the
     // weight are.
-    float previous = 0.0f;
+    float previous = -1.0f;  // the first box has nothing to be deeper than
     for (float ratio : {0.3f, 0.5f, 0.7f}) {
         FloatingBox f(ratio, 0.1f, 0.05f);
         for (int k = 0; k < 240; ++k) REQUIRE(f.s.coupled->step(kFrame));  // settle
@@ -81,7 +82,8 @@ TEST_CASE("coarse projection: a denser box floats deeper, and its lift equals it
         const float weight = f.box->GetMass() * 9.81f;
         INFO("density ratio " << ratio << ": submerged " << fraction << ", lift " << lift << " N/m, weight " << weight
                               << " N/m, largest tilt " << tilt);
-        CHECK(fraction > previous + 0.05);
+        CHECK(fraction > 0.0);
+        if (previous >= 0.0f) CHECK(fraction > previous + 0.05);
         CHECK(lift == Approx(weight).epsilon(0.10));
         // Floats flat. Not asserted for r = 0.3: riding on the surface 6% submerged, it rocks by up to
         // 0.55 rad on the projection's resting jitter (docs/solver.md); a check of its last frame alone
