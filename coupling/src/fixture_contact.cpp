@@ -1,4 +1,5 @@
-// Particle-fixture contact search with Box2D's b2ShapeCast and b2Distance; see fixture_contact.h.
+// Particle-fixture contact search with Box2D's b2ShapeCast and a closed-form point distance
+// (point_distance.h); see fixture_contact.h.
 // Deviation from the paper: Clavet et al. test overlap at the end of the step only, and report that
 // thin or fast bodies tunnel; the swept test in the body's frame is ours.
 #include "fixture_contact.h"
@@ -43,18 +44,6 @@ bool castDisc(const FixtureGeometry& g, const ParticleProxy& disc, const b2Vec2&
     center = from + out.lambda * translation;
     normal = out.normal;
     return true;
-}
-
-// Distance from a local point to the child's core shape (its skin radius not included), in closed
-// form (point_distance.h; b2Distance's GJK gave the same to 1e-6 m at several times the cost).
-b2DistanceOutput coreDistance(const FixtureGeometry& g, const b2Vec2& p) {
-    const PointDistance d = pointToProxy(g.proxy, p);
-    b2DistanceOutput out;
-    out.pointA = d.closest;
-    out.pointB = p;
-    out.distance = d.distance;
-    out.iterations = 0;
-    return out;
 }
 
 }  // namespace
@@ -104,11 +93,13 @@ ParticleContact findContact(const FixtureGeometry& g, const b2Vec2& start, const
     }
 
     // 2. Resting: the end position lies within reach of the core shape.
-    const b2DistanceOutput out = coreDistance(g, end);
-    if (out.distance >= reach) return c;
-    if (out.distance > 1e-6f) {
-        c.normal = (1.0f / out.distance) * (out.pointB - out.pointA);
-        c.center = out.pointA + reach * c.normal;
+    // Distance to the core shape (its skin radius not included), in closed form (point_distance.h;
+    // b2Distance's GJK gave the same to 1e-6 m at several times the cost).
+    const PointDistance core = pointToProxy(g.proxy, end);
+    if (core.distance >= reach) return c;
+    if (core.distance > 1e-6f) {
+        c.normal = (1.0f / core.distance) * (end - core.closest);
+        c.center = core.closest + reach * c.normal;
         c.kind = ParticleContact::kSurface;
         return c;
     }
@@ -126,10 +117,10 @@ ParticleContact findContact(const FixtureGeometry& g, const b2Vec2& start, const
 }
 
 bool distanceToShape(const FixtureGeometry& g, const b2Vec2& p, float& distance, b2Vec2& closest) {
-    const b2DistanceOutput out = coreDistance(g, p);
-    distance = out.distance - g.proxy.m_radius;
-    closest = out.pointA;
-    return out.distance > 1e-6f;
+    const PointDistance core = pointToProxy(g.proxy, p);
+    distance = core.distance - g.proxy.m_radius;
+    closest = core.closest;
+    return core.distance > 1e-6f;
 }
 
 bool insideByMore(const b2Fixture* f, const b2Vec2& worldPoint, float depth) {

@@ -1,7 +1,7 @@
 // Where a particle meets one fixture child during a substep (Clavet et al. 2005 §6, with Box2D's own
-// shape cast and distance routines): a swept test in the body's frame, so neither a fast particle, a
-// thin wall nor a fast body lets a particle through, then a resting-contact test, then (for particles
-// found inside a solid shape) the way out.
+// shape cast and a closed-form point distance): a swept test in the body's frame, so neither a fast
+// particle, a thin wall nor a fast body lets a particle through, then a resting-contact test, then
+// (for particles found inside a solid shape) the way out.
 #pragma once
 
 #include <box2d/b2_distance.h>
