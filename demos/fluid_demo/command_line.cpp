@@ -16,6 +16,12 @@ namespace {
 // An integer >= min (up to INT_MAX).
 bool parseInt(const std::string& text, long long min, int& out) { return scenes::parseInt(text, min, INT_MAX, out); }
 
+// fluid-demo's own flags (the scene flags come from scenes/scene_flags.h).
+bool takesValue(const std::string& flag) {
+    return flag == "--scene" || flag == "--steps" || flag == "--frames" || flag == "--every";
+}
+bool isSwitch(const std::string& flag) { return flag == "--help" || flag == "-h" || flag == "--list" || flag == "--json"; }
+
 }  // namespace
 
 std::string helpText() {
@@ -52,27 +58,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
     };
 
     for (int i = 1; i < argc; ++i) {
-        std::string flag = argv[i];
-        std::string value;
-        bool hasInlineValue = false;
-        const std::size_t equals = flag.find('=');
-        if (flag.rfind("--", 0) == 0 && equals != std::string::npos) {
-            value = flag.substr(equals + 1);
-            flag = flag.substr(0, equals);
-            hasInlineValue = true;
-        }
-        const bool takesValue = scenes::sceneFlagTakesValue(flag) || flag == "--scene" || flag == "--steps" ||
-                                flag == "--frames" || flag == "--every";
-        const bool isSwitch = scenes::isSceneSwitch(flag) || flag == "--help" || flag == "-h" || flag == "--list" ||
-                              flag == "--json";
-        if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
-        if (isSwitch && hasInlineValue) return fail(flag + " takes no value");
-        if (takesValue && !hasInlineValue) {
-            if (i + 1 >= argc) return fail(flag + " needs a value (see --help)");
-            value = argv[++i];
-        }
-
-        std::string error;
+        std::string flag, value, error;
+        if (!scenes::readFlag(argc, argv, i, takesValue, isSwitch, flag, value, error)) return fail(error);
         const scenes::SceneFlag sceneFlag = scenes::parseSceneFlag(flag, value, o.sceneOptions, error);
         if (sceneFlag == scenes::SceneFlag::invalid) return fail(error);
         if (sceneFlag == scenes::SceneFlag::parsed) continue;

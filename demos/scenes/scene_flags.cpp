@@ -60,6 +60,37 @@ SceneFlag parseSceneFlag(const std::string& flag, const std::string& value, Scen
     return SceneFlag::parsed;
 }
 
+bool readFlag(int argc, char** argv, int& i, bool (*takesValue)(const std::string&),
+              bool (*isSwitch)(const std::string&), std::string& flag, std::string& value, std::string& error) {
+    flag = argv[i] ? argv[i] : "";
+    value.clear();
+    bool hasInlineValue = false;
+    const std::size_t equals = flag.find('=');
+    if (flag.rfind("--", 0) == 0 && equals != std::string::npos) {
+        value = flag.substr(equals + 1);
+        flag = flag.substr(0, equals);
+        hasInlineValue = true;
+    }
+    const bool withValue = sceneFlagTakesValue(flag) || takesValue(flag);
+    const bool asSwitch = isSceneSwitch(flag) || isSwitch(flag);
+    if (!withValue && !asSwitch) {
+        error = "unknown flag " + flag + " (see --help)";
+        return false;
+    }
+    if (asSwitch && hasInlineValue) {
+        error = flag + " takes no value";
+        return false;
+    }
+    if (withValue && !hasInlineValue) {
+        if (i + 1 >= argc || !argv[i + 1]) {
+            error = flag + " needs a value (see --help)";
+            return false;
+        }
+        value = argv[++i];
+    }
+    return true;
+}
+
 std::string sceneFlagsHelp() {
     return "  --particles N     about N particles, N > 0; the scene scales its spacing (default: the scene's;\n"
            "                    water_wheel, fed by a nozzle, takes N as a cap hint: spacing 0.02 sqrt(6000/N) m)\n"

@@ -27,4 +27,11 @@ SceneFlag parseSceneFlag(const std::string& flag, const std::string& value, Scen
 /// The help lines of the scene flags, for --help.
 std::string sceneFlagsHelp();
 
+/// Reads the flag at argv[i] as "--flag value" or "--flag=value" into flag and value, moving i past a
+/// separate value. A flag is known when it is a scene flag or the executable's own: takesValue(flag)
+/// for one with a value, isSwitch(flag) for one without. False, with the message in error, for an
+/// unknown flag, a switch given a value, or a missing value.
+bool readFlag(int argc, char** argv, int& i, bool (*takesValue)(const std::string&),
+              bool (*isSwitch)(const std::string&), std::string& flag, std::string& value, std::string& error);
+
 }  // namespace scenes

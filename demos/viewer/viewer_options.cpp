@@ -22,6 +22,15 @@ bool parseWindowSize(const std::string& text, int& width, int& height) {
     return parseInt(text.substr(0, x), 64, 8192, width) && parseInt(text.substr(x + 1), 64, 8192, height);
 }
 
+// fluid-viewer's own flags (the scene flags come from scenes/scene_flags.h).
+bool takesValue(const std::string& flag) {
+    return flag == "--scene" || flag == "--color" || flag == "--window" || flag == "--frames" ||
+           flag == "--screenshot" || flag == "--press";
+}
+bool isSwitch(const std::string& flag) {
+    return flag == "--help" || flag == "-h" || flag == "--list" || flag == "--software";
+}
+
 }  // namespace
 
 std::string viewerHelpText() {
@@ -61,28 +70,8 @@ ViewerParseResult parseViewerCommandLine(int argc, char** argv) {
     };
 
     for (int i = 1; i < argc; ++i) {
-        std::string flag = argv[i] ? argv[i] : "";
-        std::string value;
-        bool hasInlineValue = false;
-        const std::size_t equals = flag.find('=');
-        if (flag.rfind("--", 0) == 0 && equals != std::string::npos) {
-            value = flag.substr(equals + 1);
-            flag = flag.substr(0, equals);
-            hasInlineValue = true;
-        }
-        const bool takesValue = scenes::sceneFlagTakesValue(flag) || flag == "--scene" || flag == "--color" ||
-                                flag == "--window" || flag == "--frames" || flag == "--screenshot" ||
-                                flag == "--press";
-        const bool isSwitch = scenes::isSceneSwitch(flag) || flag == "--help" || flag == "-h" || flag == "--list" ||
-                              flag == "--software";
-        if (!takesValue && !isSwitch) return fail("unknown flag " + flag + " (see --help)");
-        if (isSwitch && hasInlineValue) return fail(flag + " takes no value");
-        if (takesValue && !hasInlineValue) {
-            if (i + 1 >= argc || !argv[i + 1]) return fail(flag + " needs a value (see --help)");
-            value = argv[++i];
-        }
-
-        std::string error;
+        std::string flag, value, error;
+        if (!scenes::readFlag(argc, argv, i, takesValue, isSwitch, flag, value, error)) return fail(error);
         const scenes::SceneFlag sceneFlag = scenes::parseSceneFlag(flag, value, o.sceneOptions, error);
         if (sceneFlag == scenes::SceneFlag::invalid) return fail(error);
         if (sceneFlag == scenes::SceneFlag::parsed) continue;
