@@ -207,7 +207,7 @@ TEST_CASE("the fluid wets a polygon's own outline, not Box2D's 1 cm skin around 
     testing::addTank(*scene.box2d, 1.0f, 1.0f);
     REQUIRE(scene.fluid().fillBox(fluid::Aabb{{0.0f, 0.0f}, {1.0f, 0.3f}}, fluid::FillDef{}));
     // A static slab held in the water: its bottom face at 0.15 m, with water below it and beside it.
-    b2Body* slab = testing::addBox(*scene.box2d, b2Vec2(0.5f, 0.25f), 0.2f, 0.1f, 0.0f, b2_staticBody);
+    testing::addBox(*scene.box2d, b2Vec2(0.5f, 0.25f), 0.2f, 0.1f, 0.0f, b2_staticBody);
     for (int k = 0; k < 120; ++k) REQUIRE(scene.coupled->step(1.0f / 60.0f));
     // The closest particle centres under the slab's middle: half a spacing from its face (a fluid
     // particle's radius), not half a spacing plus the skin.
@@ -221,5 +221,4 @@ TEST_CASE("the fluid wets a polygon's own outline, not Box2D's 1 cm skin around 
                                                     << b2_polygonRadius << " m)");
     CHECK(gap < 0.5f * s + 0.25f * b2_polygonRadius);
     CHECK(gap > 0.25f * s);
-    (void)slab;
 }
