@@ -396,7 +396,8 @@ private:
         const float mass = b->GetMass();
         const float inertia = b->GetInertia() - mass * b->GetLocalCenter().LengthSquared();
         const b2Vec2 centre = b2Mul(cand.next, b->GetLocalCenter());
-        const int index = access.addMovableBody(toFluid(centre), mass, inertia);
+        const int index = access.addMovableBody(toFluid(centre), mass, inertia, toFluid(b->GetLinearVelocity()),
+                                                b->GetAngularVelocity());
         if (index >= 0) {
             if (index >= static_cast<int>(slotOfProjectionBody_.size()))
                 slotOfProjectionBody_.resize(static_cast<std::size_t>(index) + 1, -1);

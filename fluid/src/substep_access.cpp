@@ -48,11 +48,12 @@ void SubstepAccess::addSolidArea(Vec2 position, float area, int body) {
     solids.areas.push_back(SolidArea{position, area, body < 0 ? -1 : body});
 }
 
-int SubstepAccess::addMovableBody(Vec2 centre, float mass, float inertia) {
-    const bool valid = isFinite(centre) && std::isfinite(mass) && std::isfinite(inertia) && mass > 0.0f && inertia > 0.0f;
+int SubstepAccess::addMovableBody(Vec2 centre, float mass, float inertia, Vec2 velocity, float angularVelocity) {
+    const bool valid = isFinite(centre) && std::isfinite(mass) && std::isfinite(inertia) && mass > 0.0f &&
+                       inertia > 0.0f && isFinite(velocity) && std::isfinite(angularVelocity);
     if (!valid) return -1;
     std::vector<MovableBody>& bodies = world_.impl().solids.bodies;
-    bodies.push_back(MovableBody{centre, mass, inertia});
+    bodies.push_back(MovableBody{centre, mass, inertia, velocity, angularVelocity});
     return static_cast<int>(bodies.size()) - 1;
 }
 

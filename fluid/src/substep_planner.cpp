@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "material_table.h"
@@ -16,6 +17,12 @@ constexpr float kReferenceGravity = 9.81f;
 // Shallowest column the automatic stiffness assumes, in interaction radii: thin films and splashes
 // still need enough stiffness to keep their particles apart.
 constexpr float kMinDepthInRadii = 4.0f;
+// Share of the particles allowed to move faster than the bulk speed that sets the stiffness under the
+// coarse projection. Measured (projection on, 2 threads): the fastest particle of a resting 50k pool
+// jitters at 0.2 m/s and asked for 2 substeps (10.5 ms per frame) where 1 holds it at 0.53% density
+// error; with the fastest 1% left out, dam_break's front stays within 5.1% (20k) and 7.1% (50k)
+// of the experiment (8.8% and 6.0% with the fastest particle), 5% left out 3.1% and 9.1%.
+constexpr double kFastShare = 0.01;
 // Springs per particle assumed for the stability limit: the 18 rest-lattice neighbours within h at the
 // default radius, rounded up (a compressed object or goo has more), and the largest summed spring
 // stiffness dt^2 sum k one Gauss-Seidel pass over them takes stably.
@@ -47,6 +54,24 @@ float SubstepPlanner::measureDepth(const ParticleStore& particles, Vec2 down, fl
     return static_cast<float>(fullest) * spacing / static_cast<float>(kWindow);
 }
 
+float SubstepPlanner::bulkSpeed(const ParticleStore& particles, float fastest) {
+    const int n = particles.size();
+    if (n == 0 || !(fastest > 0.0f) || !std::isfinite(fastest)) return fastest;
+    std::fill(std::begin(speedBins_), std::end(speedBins_), 0u);
+    const float scale = static_cast<float>(kSpeedBins) / fastest;
+    for (const Vec2& v : particles.velocity) {
+        const int b = static_cast<int>(std::sqrt(dot(v, v)) * scale);
+        ++speedBins_[std::clamp(b, 0, kSpeedBins - 1)];
+    }
+    const auto allowed = static_cast<std::uint32_t>(kFastShare * n);
+    std::uint32_t above = 0;
+    for (int b = kSpeedBins - 1; b > 0; --b) {
+        above += speedBins_[b];
+        if (above > allowed) return static_cast<float>(b + 1) / scale;
+    }
+    return 1.0f / scale;
+}
+
 SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& particles,
                                  const MaterialTable& materials, Vec2 gravity, float spacing, float radius,
                                  float compressionC, float frameDt, float fastestSpeed, float springStiffness) {
@@ -60,7 +85,8 @@ SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& p
     // With the coarse projection carrying the fluid's weight, the relaxation only has to stop moving
     // fluid: the column it must hold is the fastest particle's stagnation head v^2 / 2g, not the depth;
     // that sets the substeps, and the stiffness is then the stiffest they take stably.
-    const float head = 0.5f * fastestSpeed * fastestSpeed / gEffective;
+    const float bulk = solver.coarseProjection ? bulkSpeed(particles, fastestSpeed) : fastestSpeed;
+    const float head = 0.5f * bulk * bulk / gEffective;
     const float depthForStiffness =
         solver.coarseProjection ? std::min(p.depth, head) : std::max(p.depth, kMinDepthInRadii * radius);
     p.autoStiffness = solver.stiffnessScale * compressionC * gEffective * depthForStiffness /

@@ -43,6 +43,12 @@ private:
     /// fullest window of five bins' count times the area per particle, over the window width [m]. Bins wrap (hashing) so that a
     /// far-flung particle needs no huge table; a wrap can only overestimate the depth.
     float measureDepth(const ParticleStore& particles, Vec2 down, float spacing, float radius);
+    /// The speed that all but kFastShare of the particles stay below (to within 1/kSpeedBins of the
+    /// fastest), from a histogram: the bulk of the flow, without a few splashing or jittering particles.
+    float bulkSpeed(const ParticleStore& particles, float fastest);
+
+    static constexpr int kSpeedBins = 256;
+    std::uint32_t speedBins_[kSpeedBins] = {};
 
     std::vector<std::uint32_t> bins_;
 };

@@ -30,7 +30,7 @@ static_assert(sizeof(SolverDef) == 60, "SolverDef changed: list the new field in
 static_assert(sizeof(NozzleDef) == 40 && sizeof(Nozzle) == 80,
               "NozzleDef or Nozzle changed: list the new field in nozzleFields (world_snapshot.cpp), then "
               "update this size");
-static_assert(sizeof(World::Impl) == 3064,
+static_assert(sizeof(World::Impl) == 4304,
               "World::Impl changed: if the new member influences later steps, add it to transferState and "
               "SnapshotStaging (world_snapshot.cpp); then update this size");
 static_assert(sizeof(World::Impl::ObjectRecord) == 56,

@@ -48,6 +48,8 @@ struct MovableBody {
     Vec2 centre;          ///< centre of mass [m]
     float mass = 0.0f;    ///< [kg]
     float inertia = 0.0f; ///< rotational inertia about the centre of mass [kg m^2]
+    Vec2 velocity;               ///< of the centre of mass [m/s]: how it moves into the fluid
+    float angularVelocity = 0.0f;  ///< [rad/s]
 };
 
 /// A piece of a movable body's outline, for the coarse projection: the projection returns the impulse
@@ -101,7 +103,8 @@ public:
     void addSolidArea(Vec2 position, float area, int body);
     /// Adds a movable body (see MovableBody) and returns its index for addSolidOutline; only during
     /// sampleBoundaries. Mass and inertia must be positive and finite (else the body is left out: -1).
-    int addMovableBody(Vec2 centre, float mass, float inertia);
+    /// velocity and angularVelocity: how the body moves this substep (its flux into the fluid).
+    int addMovableBody(Vec2 centre, float mass, float inertia, Vec2 velocity = Vec2{}, float angularVelocity = 0.0f);
     /// Adds a piece of a movable body's outline (see SolidOutline); only during sampleBoundaries.
     /// Ignored for an unknown body, a non-finite position or normal, or a length not positive.
     void addSolidOutline(Vec2 position, Vec2 normal, float length, int body);

@@ -40,8 +40,8 @@ struct SolverDef {
     /// Coarse-grid density projection after the relaxation in every substep: the fluid's compression
     /// on a grid of cells 2 h wide is removed by one Poisson solve, so a deep pool carries its weight
     /// without compressing. The automatic stiffness (hence the substeps) then only has to stop the
-    /// fastest particle, a column of its stagnation head v^2 / 2g instead of the fluid's depth: a pool
-    /// at rest takes a few substeps (docs/solver.md, "Coarse-grid projection"). Off = Clavet alone.
+    /// bulk of the flow (all but its fastest 1%), a column of its stagnation head v^2 / 2g instead of
+    /// the fluid's depth: a pool at rest takes one or two substeps (docs/solver.md, "Coarse-grid projection"). Off = Clavet alone.
     /// A substep whose grid would exceed max(65536, 4 x particles) cells (fluid spread very wide)
     /// skips the projection. Solids a SolidHooks collider reports (the Box2D coupling does) take no
     /// fluid and pass no flux; movable bodies feel the projection's pressure on their outline, solved

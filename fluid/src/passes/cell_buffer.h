@@ -16,13 +16,19 @@ constexpr int kPairLoopPadding = 8;
 /// Dummies sit this many h beyond the first candidate in x.
 constexpr float kPaddingOffset = 64.0f;
 
-/// Makes v at least n long (never shorter), reserving twice n when it must grow: a later, fuller cell
-/// then finds room, the step loop stops allocating soon after warm-up, and a cell smaller than the
-/// largest so far costs no resize (vector::resize would fill every slot it adds back).
+/// Room every buffer gets on first use, in candidates: about 4x a 3x3 block of fluid at rest (65 at
+/// h = 2.5 spacings). A worker thread whose first cells are small (a splash, a thin jelly) would
+/// otherwise allocate again after warm-up when it meets its first full cell.
+constexpr std::size_t kMinCandidateRoom = 256;
+
+/// Makes v at least n long (never shorter), reserving twice n (at least kMinCandidateRoom) when it
+/// must grow: a later, fuller cell then finds room, the step loop stops allocating after warm-up, and
+/// a cell smaller than the largest so far costs no resize (vector::resize would fill every slot it
+/// adds back).
 template <class T>
 void ensureSize(std::vector<T>& v, std::size_t n) {
     if (v.size() >= n) return;
-    if (v.capacity() < n) v.reserve(2 * n);
+    if (v.capacity() < n) v.reserve(std::max(2 * n, kMinCandidateRoom));
     v.resize(n);
 }
 

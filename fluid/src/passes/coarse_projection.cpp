@@ -38,9 +38,7 @@ constexpr float kCellFactor = 2.0f;
 // density error; warm-started, 5e-2 takes 3-10 iterations per substep on a settled pool).
 constexpr double kTolerance = 5e-2;
 constexpr int kMaxIterations = 200;
-// Share of the solved displacement applied per substep (the counts respond to it smoothed by the
-// cloud-in-cell weights), and the largest step of one particle, in h.
-constexpr float kRelaxation = 0.8f;
+// The largest step of one particle, in h.
 constexpr float kMaxStep = 0.25f;
 // Largest grid, in cells: a few per particle (a pool needs about one per 12), at least this many. A
 // fluid spread wider (a particle flung far away, a huge container) skips the projection that substep
@@ -129,6 +127,12 @@ bool CoarseProjection::layout(const PassContext& ctx) {
     gradY_.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny + 1));
     scaleX_.resize(gradX_.size());
     scaleY_.resize(gradY_.size());
+    flowX_.resize(gradX_.size());
+    flowY_.resize(gradY_.size());
+    weightX_.resize(gradX_.size());
+    weightY_.resize(gradY_.size());
+    wallX_.resize(gradX_.size());
+    wallY_.resize(gradY_.size());
     rhs_.resize(cells);
     r_.resize(cells);
     p_.resize(cells);
@@ -141,24 +145,27 @@ bool CoarseProjection::insideGrid(Vec2 p) const {
     return u >= 0.0f && u <= static_cast<float>(nx_) && v >= 0.0f && v <= static_cast<float>(ny_);
 }
 
+void CoarseProjection::deposit(std::vector<float>& field, Vec2 x, float w) const {
+    // Cell centres sit at i + 1/2; weights beyond an edge fold back into the edge cell (a wall
+    // reflects the count).
+    const Stencil a = stencil((x.x - origin_.x) / cellX_ - 0.5f, nx_), b = stencil((x.y - origin_.y) / cellY_ - 0.5f, ny_);
+    float* row0 = field.data() + static_cast<std::size_t>(b.lo) * static_cast<std::size_t>(nx_);
+    float* row1 = field.data() + static_cast<std::size_t>(b.hi) * static_cast<std::size_t>(nx_);
+    const float w0 = w * (1.0f - b.w), w1 = w * b.w;
+    row0[a.lo] += w0 * (1.0f - a.w);
+    row0[a.hi] += w0 * a.w;
+    row1[a.lo] += w1 * (1.0f - a.w);
+    row1[a.hi] += w1 * a.w;
+}
+
+void CoarseProjection::depositCounts(const PassContext& ctx) {
+    const float weight = ctx.spacing * ctx.spacing / (cellX_ * cellY_);  // one particle per rest count
+    std::fill(count_.begin(), count_.end(), 0.0f);
+    for (const Vec2& x : ctx.particles.previous) deposit(count_, x, weight);
+}
+
 void CoarseProjection::countParticles(const PassContext& ctx, float slack, const std::vector<SolidArea>& solids) {
-    const ParticleStore& p = ctx.particles;
-    const float restCount = cellX_ * cellY_ / (ctx.spacing * ctx.spacing);
-    const float weight = 1.0f / restCount;
-    const float sx = 1.0f / cellX_, sy = 1.0f / cellY_;
-    auto deposit = [&](std::vector<float>& count, Vec2 x, float w) {
-        // Cell centres sit at i + 1/2; weights beyond an edge fold back into the edge cell (a wall
-        // reflects the count).
-        const Stencil a = stencil((x.x - origin_.x) * sx - 0.5f, nx_), b = stencil((x.y - origin_.y) * sy - 0.5f, ny_);
-        float* row0 = count.data() + static_cast<std::size_t>(b.lo) * static_cast<std::size_t>(nx_);
-        float* row1 = count.data() + static_cast<std::size_t>(b.hi) * static_cast<std::size_t>(nx_);
-        const float w0 = w * (1.0f - b.w), w1 = w * b.w;
-        row0[a.lo] += w0 * (1.0f - a.w);
-        row0[a.hi] += w0 * a.w;
-        row1[a.lo] += w1 * (1.0f - a.w);
-        row1[a.hi] += w1 * a.w;
-    };
-    for (const Vec2& x : p.position) deposit(count_, x, weight);
+    depositCounts(ctx);
     // Solids: the share of each cell they cover is space the fluid cannot fill (pieces outside the
     // grid, a wall beyond the container, are not folded back in).
     anySolid_ = anchored_ = false;
@@ -186,26 +193,7 @@ void CoarseProjection::countParticles(const PassContext& ctx, float slack, const
                     wallContact_ = true;
                     break;
                 }
-    // Compression beyond the slack is pushed out everywhere; expansion beyond it is drawn in only in
-    // cells clear of solids whose four neighbours hold fluid too (a cell at the surface is short of
-    // particles because it is partly empty; next to a body, because the fluid keeps its distance, and
-    // drawing it in there sucked a floating crate down at 700 times its weight). One-sided
-    // everywhere, the counts' noise would only ever push: a settling pool's centre of mass rose 5 mm
-    // (3% of its potential energy) in its first 20 frames.
-    for (int y = 0; y < ny_; ++y)
-        for (int x = 0; x < nx_; ++x) {
-            const int c = cellOf(x, y);
-            const float excess = count_[c] + solid_[c] - 1.0f;
-            float r = std::max(excess - slack, 0.0f);
-            if (kind_[c] == kFluid && excess < -slack && solid_[c] == 0.0f) {
-                auto full = [&](int i, int j) {
-                    if (i < 0 || i >= nx_ || j < 0 || j >= ny_) return closed_;
-                    return kind_[cellOf(i, j)] == kFluid && solid_[cellOf(i, j)] == 0.0f;
-                };
-                if (full(x - 1, y) && full(x + 1, y) && full(x, y - 1) && full(x, y + 1)) r = excess + slack;
-            }
-            rhs_[c] = kind_[c] == kFluid ? r : 0.0f;
-        }
+    excessRhs(slack);
     // Gradient scale of every face: 0 into a solid cell or through a closed edge, 1 between fluid
     // cells, 1/theta between a fluid and an air cell (phi = 0 at the surface, theta of the way across).
     auto scale = [&](int a, int b) {
@@ -233,12 +221,117 @@ void CoarseProjection::countParticles(const PassContext& ctx, float slack, const
         }
 }
 
+void CoarseProjection::excessRhs(float slack) {
+    // Compression beyond the slack is pushed out everywhere; expansion beyond it is drawn in only in
+    // cells clear of solids whose four neighbours hold fluid too (a cell at the surface is short of
+    // particles because it is partly empty; next to a body, because the fluid keeps its distance, and
+    // drawing it in there sucked a floating crate down at 700 times its weight). One-sided
+    // everywhere, the counts' noise would only ever push: a settling pool's centre of mass rose 5 mm
+    // (3% of its potential energy) in its first 20 frames.
+    for (int y = 0; y < ny_; ++y)
+        for (int x = 0; x < nx_; ++x) {
+            const int c = cellOf(x, y);
+            const float excess = count_[c] + solid_[c] - 1.0f;
+            float r = std::max(excess - slack, 0.0f);
+            if (kind_[c] == kFluid && excess < -slack && solid_[c] == 0.0f) {
+                auto full = [&](int i, int j) {
+                    if (i < 0 || i >= nx_ || j < 0 || j >= ny_) return closed_;
+                    return kind_[cellOf(i, j)] == kFluid && solid_[cellOf(i, j)] == 0.0f;
+                };
+                if (full(x - 1, y) && full(x + 1, y) && full(x, y - 1) && full(x, y + 1)) r = excess + slack;
+            }
+            rhs_[c] = kind_[c] == kFluid ? r : 0.0f;
+        }
+}
+
+void CoarseProjection::addMoveCompression(const PassContext& ctx, const std::vector<MovableBody>& bodies) {
+    // This substep's move of every particle (prediction, relaxation), carried to the cell faces with
+    // cloud-in-cell weights and averaged there (a particle-in-cell transfer): x faces sit at (i, j + 1/2)
+    // in cell units, y faces at (i + 1/2, j).
+    std::fill(flowX_.begin(), flowX_.end(), 0.0f);
+    std::fill(flowY_.begin(), flowY_.end(), 0.0f);
+    std::fill(weightX_.begin(), weightX_.end(), 0.0f);
+    std::fill(weightY_.begin(), weightY_.end(), 0.0f);
+    auto splat = [](std::vector<float>& flow, std::vector<float>& weight, int width, int height, float u, float v,
+                    float value) {
+        const Stencil a = stencil(u, width), b = stencil(v, height);
+        const std::size_t r0 = static_cast<std::size_t>(b.lo) * static_cast<std::size_t>(width);
+        const std::size_t r1 = static_cast<std::size_t>(b.hi) * static_cast<std::size_t>(width);
+        const float w[4] = {(1.0f - a.w) * (1.0f - b.w), a.w * (1.0f - b.w), (1.0f - a.w) * b.w, a.w * b.w};
+        const std::size_t at[4] = {r0 + a.lo, r0 + a.hi, r1 + a.lo, r1 + a.hi};
+        for (int k = 0; k < 4; ++k) {
+            flow[at[k]] += w[k] * value;
+            weight[at[k]] += w[k];
+        }
+    };
+    const ParticleStore& p = ctx.particles;
+    for (std::size_t i = 0; i < p.position.size(); ++i) {
+        const Vec2 x = p.position[i], move = x - p.previous[i];
+        const float u = (x.x - origin_.x) / cellX_, v = (x.y - origin_.y) / cellY_;
+        splat(flowX_, weightX_, nx_ + 1, ny_, u, v - 0.5f, move.x);
+        splat(flowY_, weightY_, nx_, ny_ + 1, u - 0.5f, v, move.y);
+    }
+    // Flux through each face: the mean move times the face's open share; none where the solve passes
+    // none (into a solid, through a closed edge).
+    for (std::size_t f = 0; f < flowX_.size(); ++f) flowX_[f] = weightX_[f] > 0.0f ? flowX_[f] / weightX_[f] : 0.0f;
+    for (std::size_t f = 0; f < flowY_.size(); ++f) flowY_[f] = weightY_[f] > 0.0f ? flowY_[f] / weightY_[f] : 0.0f;
+    // The container's walls stop what moves into them (and let go of what moves away): the face's
+    // move becomes 0, and that change is part of the pressure's move, so that the particles next to a
+    // wall are carried as the ones further in (a particle-in-cell velocity change, as in FLIP).
+    std::fill(wallX_.begin(), wallX_.end(), 0.0f);
+    std::fill(wallY_.begin(), wallY_.end(), 0.0f);
+    if (closed_) {
+        for (int y = 0; y < ny_; ++y) {
+            const std::size_t w = static_cast<std::size_t>(y) * (nx_ + 1), e = w + nx_;
+            if (flowX_[w] < 0.0f) wallX_[w] = -flowX_[w];
+            if (flowX_[e] > 0.0f) wallX_[e] = -flowX_[e];
+        }
+        for (int x = 0; x < nx_; ++x) {
+            const std::size_t s = static_cast<std::size_t>(x), n = static_cast<std::size_t>(ny_) * nx_ + x;
+            if (flowY_[s] < 0.0f) wallY_[s] = -flowY_[s];
+            if (flowY_[n] > 0.0f) wallY_[n] = -flowY_[n];
+        }
+    }
+    auto flux = [&](std::vector<float>& flow, const std::vector<float>& weight, const std::vector<float>& scale,
+                    std::size_t f, int a, int b) {
+        (void)weight;
+        if (scale[f] == 0.0f) return 0.0f;
+        const float open = a < 0 || b < 0 ? (anySolid_ ? 1.0f - solid_[a < 0 ? b : a] : 1.0f) : openFace(a, b);
+        return open * flow[f];
+    };
+    for (int y = 0; y < ny_; ++y)
+        for (int x = 0; x < nx_; ++x) {
+            const int c = cellOf(x, y);
+            if (kind_[c] != kFluid) {
+                rhs_[c] = 0.0f;
+                continue;
+            }
+            const std::size_t fx = static_cast<std::size_t>(y) * (nx_ + 1) + x;
+            const std::size_t fy = static_cast<std::size_t>(y) * nx_ + x;
+            const float west = flux(flowX_, weightX_, scaleX_, fx, x > 0 ? c - 1 : -1, c);
+            const float east = flux(flowX_, weightX_, scaleX_, fx + 1, c, x + 1 < nx_ ? c + 1 : -1);
+            const float south = flux(flowY_, weightY_, scaleY_, fy, y > 0 ? c - nx_ : -1, c);
+            const float north = flux(flowY_, weightY_, scaleY_, fy + nx_, c, y + 1 < ny_ ? c + nx_ : -1);
+            // -divergence: a converging move compresses the cell (positive, as the count's excess).
+            rhs_[c] -= (east - west) / cellX_ + (north - south) / cellY_;
+        }
+    // A body moving into the fluid compresses the cells along its outline by the area it sweeps.
+    for (const PieceStencil& ps : pieces_) {
+        const MovableBody& b = bodies[static_cast<std::size_t>(ps.body)];
+        const float swept = ctx.dt * (dot(ps.linear, b.velocity) + ps.angular * b.angularVelocity);
+        for (int k = 0; k < PieceStencil::kSize; ++k)
+            if (ps.cell[k] >= 0) rhs_[static_cast<std::size_t>(ps.cell[k])] += ps.weight[k] * swept;
+    }
+}
+
 float CoarseProjection::openFace(int a, int b) const {
     if (!anySolid_) return 1.0f;
     return std::clamp(1.0f - 0.5f * (solid_[a] + solid_[b]), 0.0f, 1.0f);
 }
 
 void CoarseProjection::solve() {
+    std::vector<float>& phi = phi_;
+    const std::vector<float>& rhs = rhs_;
     const float wx = 1.0f / (cellX_ * cellX_), wy = 1.0f / (cellY_ * cellY_);
     // A = -laplacian over the fluid cells, each face weighted by its open share (Batty et al. 2007's
     // fractions, so a body's partial cells pass less): phi = 0 in air cells and (open grid) beyond
@@ -278,15 +371,15 @@ void CoarseProjection::solve() {
         for (std::size_t c = 0; c < a.size(); ++c) s += double(a[c]) * b[c];
         return s;
     };
-    multiply(phi_, ap_);
+    multiply(phi, ap_);
     for (std::size_t c = 0; c < r_.size(); ++c) {
-        r_[c] = kind_[c] == kFluid ? rhs_[c] - ap_[c] : 0.0f;
+        r_[c] = kind_[c] == kFluid ? rhs[c] - ap_[c] : 0.0f;
         p_[c] = r_[c];
     }
-    const double bNorm = std::sqrt(dotOf(rhs_, rhs_));
+    const double bNorm = std::sqrt(dotOf(rhs, rhs));
     double rr = dotOf(r_, r_);
     if (bNorm == 0.0) {
-        std::fill(phi_.begin(), phi_.end(), 0.0f);
+        std::fill(phi.begin(), phi.end(), 0.0f);
         return;
     }
     for (int iteration = 0; iteration < kMaxIterations && std::sqrt(rr) > kTolerance * bNorm; ++iteration) {
@@ -294,8 +387,8 @@ void CoarseProjection::solve() {
         const double pap = dotOf(p_, ap_);
         if (!(pap > 0.0)) break;
         const float alpha = static_cast<float>(rr / pap);
-        for (std::size_t c = 0; c < phi_.size(); ++c) {
-            phi_[c] += alpha * p_[c];
+        for (std::size_t c = 0; c < phi.size(); ++c) {
+            phi[c] += alpha * p_[c];
             r_[c] -= alpha * ap_[c];
         }
         const double next = dotOf(r_, r_);
@@ -377,6 +470,62 @@ void CoarseProjection::addBodyTerm(const std::vector<float>& v, std::vector<floa
     }
 }
 
+void CoarseProjection::extendIntoAir() {
+    // A face between two air cells has no gradient of its own; a particle in a partly filled cell at
+    // the surface reads it and would get less than the fluid under it. Such faces take the mean of
+    // their neighbours (along both axes) that have one, two layers deep (the velocity extrapolation
+    // of particle-in-cell fluids).
+    auto airFace = [&](int a, int b) {
+        return (a < 0 || kind_[a] == kAir) && (b < 0 || kind_[b] == kAir);
+    };
+    auto extend = [&](std::vector<float>& grad, std::vector<unsigned char>& known, int width, int height,
+                      auto&& sides) {
+        known.assign(grad.size(), 1);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                int a, b;
+                sides(x, y, a, b);
+                if (airFace(a, b)) known[static_cast<std::size_t>(y) * width + x] = 0;
+            }
+        for (int layer = 0; layer < 2; ++layer) {
+            extended_.assign(grad.size(), 0);
+            for (int y = 0; y < height; ++y)
+                for (int x = 0; x < width; ++x) {
+                    const std::size_t f = static_cast<std::size_t>(y) * width + x;
+                    if (known[f]) continue;
+                    float sum = 0.0f;
+                    int n = 0;
+                    auto take = [&](int i, int j) {
+                        if (i < 0 || j < 0 || i >= width || j >= height) return;
+                        const std::size_t g = static_cast<std::size_t>(j) * width + i;
+                        if (known[g] == 1) {
+                            sum += grad[g];
+                            ++n;
+                        }
+                    };
+                    take(x - 1, y);
+                    take(x + 1, y);
+                    take(x, y - 1);
+                    take(x, y + 1);
+                    if (n > 0) {
+                        grad[f] = sum / static_cast<float>(n);
+                        extended_[f] = 1;
+                    }
+                }
+            for (std::size_t f = 0; f < grad.size(); ++f)
+                if (extended_[f]) known[f] = 1;
+        }
+    };
+    extend(gradX_, knownX_, nx_ + 1, ny_, [&](int x, int y, int& a, int& b) {
+        a = x > 0 ? cellOf(x - 1, y) : -1;
+        b = x < nx_ ? cellOf(x, y) : -1;
+    });
+    extend(gradY_, knownY_, nx_, ny_ + 1, [&](int x, int y, int& a, int& b) {
+        a = y > 0 ? cellOf(x, y - 1) : -1;
+        b = y < ny_ ? cellOf(x, y) : -1;
+    });
+}
+
 void CoarseProjection::displace(PassContext& ctx, ProjectionSolids& solids, double fluidMass, float density) {
     auto phiAt = [&](int x, int y) { return kind_[cellOf(x, y)] == kFluid ? phi_[cellOf(x, y)] : 0.0f; };
     // Face displacements d = -grad phi (x faces: nx+1 per row; y faces: ny+1 per column), with each
@@ -397,18 +546,21 @@ void CoarseProjection::displace(PassContext& ctx, ProjectionSolids& solids, doub
             else d = y == 0 ? -phiAt(x, 0) / cellY_ : phiAt(x, ny_ - 1) / cellY_;
             gradY_[f] = scaleY_[f] * d;
         }
+    for (std::size_t f = 0; f < gradX_.size(); ++f) gradX_[f] += wallX_[f];
+    for (std::size_t f = 0; f < gradY_.size(); ++f) gradY_[f] += wallY_[f];
+    extendIntoAir();
     const int n = ctx.particles.size();
     const float sx = 1.0f / cellX_, sy = 1.0f / cellY_;
     const float maxStep = kMaxStep * ctx.radius;
     auto displacement = [&](Vec2 x) {
         // x faces sit at (i, j + 1/2) in cell units, y faces at (i + 1/2, j).
         const float u = (x.x - origin_.x) * sx, v = (x.y - origin_.y) * sy;
-        Vec2 d = kRelaxation * Vec2{bilinear(gradX_, nx_ + 1, ny_, u, v - 0.5f), bilinear(gradY_, nx_, ny_ + 1, u - 0.5f, v)};
+        Vec2 d = Vec2{bilinear(gradX_, nx_ + 1, ny_, u, v - 0.5f), bilinear(gradY_, nx_, ny_ + 1, u - 0.5f, v)};
         const float len2 = d.x * d.x + d.y * d.y;
         if (len2 > maxStep * maxStep) d = (maxStep / std::sqrt(len2)) * d;
         return d;
     };
-    // The pressure on a body's outline, P = rho kRelaxation phi / dt^2 (the pressure whose gradient
+    // The pressure on a body's outline, P = rho phi / dt^2 (the pressure whose gradient
     // gives fluid of density rho the projection's displacement over dt), read with the stencils the
     // coupled solve used.
     Vec2 bodies{};
@@ -417,11 +569,11 @@ void CoarseProjection::displace(PassContext& ctx, ProjectionSolids& solids, doub
         // A free-surface fluid pushes and does not pull: where the two-sided solve drew fluid into
         // an under-full region (phi < 0), a body gets nothing (it then yields less than the solve
         // allowed for, which only leaves some of the expansion to the next substep).
-        float phi = 0.0f;
+        float onOutline = 0.0f;
         for (int j = 0; j < PieceStencil::kSize; ++j)
-            if (ps.cell[j] >= 0) phi += ps.weight[j] * std::max(phi_[static_cast<std::size_t>(ps.cell[j])], 0.0f);
+            if (ps.cell[j] >= 0) onOutline += ps.weight[j] * std::max(phi_[static_cast<std::size_t>(ps.cell[j])], 0.0f);
         SolidOutline& o = solids.outlines[k];
-        o.impulse = (-density * kRelaxation * phi * o.length / ctx.dt) * o.normal;
+        o.impulse = (-density * onOutline * o.length / ctx.dt) * o.normal;
         bodies = bodies + o.impulse;
     }
     Vec2* positions = ctx.particles.position.data();
@@ -467,6 +619,7 @@ void CoarseProjection::apply(PassContext& ctx, float slack, ProjectionSolids& so
             fluidMass += ctx.materials.mass[ctx.particles.material[static_cast<std::size_t>(i)]];
     const float density = static_cast<float>(fluidMass / (double(ctx.particles.size()) * ctx.spacing * ctx.spacing));
     prepareBodies(solids, density);
+    addMoveCompression(ctx, solids.bodies);
     solve();
     displace(ctx, solids, fluidMass, density);
     dt_ = ctx.dt;
@@ -475,10 +628,10 @@ void CoarseProjection::apply(PassContext& ctx, float slack, ProjectionSolids& so
 float CoarseProjection::pressureAt(Vec2 pos, float radius, float pressureMoment) const {
     if (nx_ == 0 || dt_ <= 0.0f) return 0.0f;
     // phi at cell centres, bilinear. One Gauss-Seidel sweep of Clavet's relaxation moves a particle by
-    // (1/4) dt^2 h A dP/dy under a pressure gradient (docs/solver.md), the projection by
-    // kRelaxation dphi/dy: the pressure that would move it as far is 4 kRelaxation phi / (dt^2 h A).
+    // (1/4) dt^2 h A dP/dy under a pressure gradient (docs/solver.md), the projection by dphi/dy: the
+    // pressure that would move it as far is 4 phi / (dt^2 h A).
     const float phi = bilinear(phi_, nx_, ny_, (pos.x - origin_.x) / cellX_ - 0.5f, (pos.y - origin_.y) / cellY_ - 0.5f);
-    return 4.0f * kRelaxation * phi / (dt_ * dt_ * radius * pressureMoment);
+    return 4.0f * phi / (dt_ * dt_ * radius * pressureMoment);
 }
 
 bool CoarseProjection::consistent() const {

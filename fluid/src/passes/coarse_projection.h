@@ -3,15 +3,25 @@
 // Clavet's relaxation (and any local scheme) moves pressure about one interaction radius per sweep, so
 // a pool many radii deep must compress until its local pressure gradient carries its weight: the
 // compression grows with depth (docs/solver.md, the compression law). This pass removes the coarse
-// part of that compression once per substep, after the relaxation: particles are counted on a grid of
-// cells 2 h wide (cloud-in-cell weights); the displacement field d = -grad(phi) with
-// laplacian(phi) = -(n/n_rest - 1 - slack)+ removes the cells' compression beyond the slack (Poisson,
-// phi = 0 in empty cells, no flux through the container; conjugate gradients warm-started from the
-// last substep), and every particle moves by d interpolated at its position. The velocity pass then
-// turns the move into velocity, as it does the relaxation's: the projection acts as the long-range
-// part of the pressure. The relaxation keeps the fine scale (a few h). Same idea as the density
-// projections of grid fluids (Kugelstadt et al. 2019, "Implicit density projection for volume
-// conserving liquids"), here on a particle fluid's positions.
+// part of that compression once per substep, after the relaxation, on a grid of cells 2 h wide. The
+// compression a cell would end the substep with has two parts: what it held at the start (particles
+// counted at their start positions, cloud-in-cell weights, beyond the slack) and what this substep's
+// moves bring in (the moves x - xPrev carried to the cell faces and averaged there, as a
+// particle-in-cell fluid carries velocity; their divergence). The displacement d = -grad(phi) with
+// -laplacian(phi) = that compression removes both (Poisson, phi = 0 in empty cells, no flux through
+// the container; conjugate gradients warm-started from the last substep); every particle moves by d
+// interpolated at its position, plus the container's stop of what the faces at its walls moved into
+// them. The velocity pass then turns the move into velocity, as it does the relaxation's: the
+// projection acts as the long-range part of the pressure. The relaxation keeps the fine scale (a few
+// h). Same idea as the pressure projection of particle-in-cell fluids and the density projections of
+// grid fluids (Kugelstadt et al. 2019, "Implicit density projection for volume conserving liquids").
+//
+// Why the moves' divergence and not the particles counted at their end positions (which hold the
+// same compression): a lattice counted on a grid it is not aligned with gives each cell a count that
+// changes as the lattice slides by a fraction of a spacing, so a resting pool falling g dt^2 each
+// substep read noise as compression, and the projection turned it into velocity: 0.3-0.45 J of jitter
+// in a 500 kg pool. From the moves, a uniform fall has no divergence inside the fluid, and the pool
+// keeps 0.08 J (docs/solver.md).
 //
 // (Applying phi instead as a pressure through Clavet's pair displacements, which would conserve
 // momentum pair by pair, blew up: phi does not vanish at the surface particles, a cell inside the
@@ -74,6 +84,15 @@ private:
     /// Places the grid over the container or the particles; false when it would be too large.
     bool layout(const PassContext& ctx);
     void countParticles(const PassContext& ctx, float slack, const std::vector<SolidArea>& solids);
+    /// Adds w to field's four cells around x (cloud-in-cell; weights beyond an edge fold back).
+    void deposit(std::vector<float>& field, Vec2 x, float w) const;
+    /// count_ = the particles per cell, in units of the rest count.
+    void depositCounts(const PassContext& ctx);
+    /// rhs_ = each fluid cell's compression beyond the slack (and expansion, inside the fluid).
+    void excessRhs(float slack);
+    /// rhs_ += the compression this substep's moves (position - previous) and the bodies' motion bring
+    /// into each fluid cell; also the container's stop of the moves into its walls (wallX_, wallY_).
+    void addMoveCompression(const PassContext& ctx, const std::vector<MovableBody>& bodies);
     /// The outline pieces' stencils and the bodies' inverse masses, for the coupled solve.
     void prepareBodies(const ProjectionSolids& solids, float density);
     /// Renormalised bilinear weights at p over the cells that are not solid (air keeps its share with
@@ -82,9 +101,12 @@ private:
     void sampleWeights(Vec2 p, int cells[4], float weights[4]) const;
     /// out += the compression the bodies remove when the pressure v pushes them (rho A J M^-1 J^T v).
     void addBodyTerm(const std::vector<float>& v, std::vector<float>& out) const;
+    /// Solves A phi_ = rhs_ (A = -laplacian, with the bodies' yielding), warm-started from the last phi_.
     void solve();
     /// Moves the particles; fluidMass [kg] and density [kg/m^2] are the fluid's total and mean per area.
     void displace(PassContext& ctx, ProjectionSolids& solids, double fluidMass, float density);
+    /// Gives the faces between two air cells the mean gradient of their neighbours, two layers deep.
+    void extendIntoAir();
     /// Open share of the face between cells a and b (1 without solids) [-].
     float openFace(int a, int b) const;
     /// True when p lies in one of the grid's cells.
@@ -105,6 +127,9 @@ private:
     bool anchored_ = false;             ///< some of it does not yield (static, kinematic): takes up momentum
     bool wallContact_ = false;          ///< fluid lies in an edge cell of a closed grid (the walls take momentum)
     std::vector<float> phi_, rhs_, r_, p_, ap_;
+    std::vector<float> flowX_, flowY_, weightX_, weightY_;  ///< divergenceRhs: moves carried to the faces
+    std::vector<unsigned char> knownX_, knownY_, extended_;  ///< extendIntoAir's bookkeeping
+    std::vector<float> wallX_, wallY_;  ///< the container's stop of the moves into it, per edge face [m]
     std::vector<float> gradX_, gradY_;  ///< d on the x and y faces [m]
     std::vector<float> scaleX_, scaleY_;  ///< gradient scale of each face (0 = no flux, 1/theta at the surface)
     std::vector<Vec2> step_;            ///< each particle's displacement [m]
