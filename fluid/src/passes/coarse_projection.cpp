@@ -38,6 +38,12 @@ constexpr float kCellFactor = 2.0f;
 // density error; warm-started, 5e-2 takes 3-10 iterations per substep on a settled pool).
 constexpr double kTolerance = 5e-2;
 constexpr int kMaxIterations = 200;
+// Share of the compression the cells already hold at the start of a substep (beyond the slack) that
+// one substep removes; this substep's moves are removed whole. All of it overshot, with the
+// relaxation pushing too: `fluid-bench stress` with the projection on passed 51 of 72 cells (energy
+// grew by up to 76%), 60 at 0.7, 67 at 0.5, 69 at 0.3 (the 3 failing spawn_overlap cells, as the
+// projection of the counts alone did).
+constexpr float kExcessShare = 0.3f;
 // The largest step of one particle, in h.
 constexpr float kMaxStep = 0.25f;
 // Largest grid, in cells: a few per particle (a pool needs about one per 12), at least this many. A
@@ -240,7 +246,7 @@ void CoarseProjection::excessRhs(float slack) {
                 };
                 if (full(x - 1, y) && full(x + 1, y) && full(x, y - 1) && full(x, y + 1)) r = excess + slack;
             }
-            rhs_[c] = kind_[c] == kFluid ? r : 0.0f;
+            rhs_[c] = kind_[c] == kFluid ? kExcessShare * r : 0.0f;
         }
 }
 
@@ -275,21 +281,24 @@ void CoarseProjection::addMoveCompression(const PassContext& ctx, const std::vec
     // none (into a solid, through a closed edge).
     for (std::size_t f = 0; f < flowX_.size(); ++f) flowX_[f] = weightX_[f] > 0.0f ? flowX_[f] / weightX_[f] : 0.0f;
     for (std::size_t f = 0; f < flowY_.size(); ++f) flowY_[f] = weightY_[f] > 0.0f ? flowY_[f] / weightY_[f] : 0.0f;
-    // The container's walls stop what moves into them (and let go of what moves away): the face's
-    // move becomes 0, and that change is part of the pressure's move, so that the particles next to a
-    // wall are carried as the ones further in (a particle-in-cell velocity change, as in FLIP).
+    // The container's walls pass nothing: the move of a face on a wall becomes 0, and that change is
+    // part of the pressure's move, so that the particles next to a wall are carried as the ones further
+    // in (a particle-in-cell velocity change, as in FLIP). Both ways: stopping only what moves into a
+    // wall rectified the moves' noise into a push off the floor (dam_break, stress matrix at 1/120 s:
+    // the energy grew by 93%); particles still leave a wall on their own moves, which the face's mean
+    // only smooths.
     std::fill(wallX_.begin(), wallX_.end(), 0.0f);
     std::fill(wallY_.begin(), wallY_.end(), 0.0f);
     if (closed_) {
         for (int y = 0; y < ny_; ++y) {
             const std::size_t w = static_cast<std::size_t>(y) * (nx_ + 1), e = w + nx_;
-            if (flowX_[w] < 0.0f) wallX_[w] = -flowX_[w];
-            if (flowX_[e] > 0.0f) wallX_[e] = -flowX_[e];
+            wallX_[w] = -flowX_[w];
+            wallX_[e] = -flowX_[e];
         }
         for (int x = 0; x < nx_; ++x) {
             const std::size_t s = static_cast<std::size_t>(x), n = static_cast<std::size_t>(ny_) * nx_ + x;
-            if (flowY_[s] < 0.0f) wallY_[s] = -flowY_[s];
-            if (flowY_[n] > 0.0f) wallY_[n] = -flowY_[n];
+            wallY_[s] = -flowY_[s];
+            wallY_[n] = -flowY_[n];
         }
     }
     auto flux = [&](std::vector<float>& flow, const std::vector<float>& weight, const std::vector<float>& scale,
