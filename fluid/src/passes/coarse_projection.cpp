@@ -277,8 +277,7 @@ void CoarseProjection::addMoveCompression(const PassContext& ctx, const std::vec
         splat(flowX_, weightX_, nx_ + 1, ny_, u, v - 0.5f, move.x);
         splat(flowY_, weightY_, nx_, ny_ + 1, u - 0.5f, v, move.y);
     }
-    // Flux through each face: the mean move times the face's open share; none where the solve passes
-    // none (into a solid, through a closed edge).
+    // Each face's mean move.
     for (std::size_t f = 0; f < flowX_.size(); ++f) flowX_[f] = weightX_[f] > 0.0f ? flowX_[f] / weightX_[f] : 0.0f;
     for (std::size_t f = 0; f < flowY_.size(); ++f) flowY_[f] = weightY_[f] > 0.0f ? flowY_[f] / weightY_[f] : 0.0f;
     // The container's walls pass nothing: the move of a face on a wall becomes 0, and that change is
@@ -301,9 +300,9 @@ void CoarseProjection::addMoveCompression(const PassContext& ctx, const std::vec
             wallY_[n] = -flowY_[n];
         }
     }
-    auto flux = [&](std::vector<float>& flow, const std::vector<float>& weight, const std::vector<float>& scale,
-                    std::size_t f, int a, int b) {
-        (void)weight;
+    // Flux through each face: the mean move times the face's open share; none where the solve passes
+    // none (into a solid, through a closed edge).
+    auto flux = [&](const std::vector<float>& flow, const std::vector<float>& scale, std::size_t f, int a, int b) {
         if (scale[f] == 0.0f) return 0.0f;
         const float open = a < 0 || b < 0 ? (anySolid_ ? 1.0f - solid_[a < 0 ? b : a] : 1.0f) : openFace(a, b);
         return open * flow[f];
@@ -317,10 +316,10 @@ void CoarseProjection::addMoveCompression(const PassContext& ctx, const std::vec
             }
             const std::size_t fx = static_cast<std::size_t>(y) * (nx_ + 1) + x;
             const std::size_t fy = static_cast<std::size_t>(y) * nx_ + x;
-            const float west = flux(flowX_, weightX_, scaleX_, fx, x > 0 ? c - 1 : -1, c);
-            const float east = flux(flowX_, weightX_, scaleX_, fx + 1, c, x + 1 < nx_ ? c + 1 : -1);
-            const float south = flux(flowY_, weightY_, scaleY_, fy, y > 0 ? c - nx_ : -1, c);
-            const float north = flux(flowY_, weightY_, scaleY_, fy + nx_, c, y + 1 < ny_ ? c + nx_ : -1);
+            const float west = flux(flowX_, scaleX_, fx, x > 0 ? c - 1 : -1, c);
+            const float east = flux(flowX_, scaleX_, fx + 1, c, x + 1 < nx_ ? c + 1 : -1);
+            const float south = flux(flowY_, scaleY_, fy, y > 0 ? c - nx_ : -1, c);
+            const float north = flux(flowY_, scaleY_, fy + nx_, c, y + 1 < ny_ ? c + nx_ : -1);
             // -divergence: a converging move compresses the cell (positive, as the count's excess).
             rhs_[c] -= (east - west) / cellX_ + (north - south) / cellY_;
         }
@@ -339,8 +338,6 @@ float CoarseProjection::openFace(int a, int b) const {
 }
 
 void CoarseProjection::solve() {
-    std::vector<float>& phi = phi_;
-    const std::vector<float>& rhs = rhs_;
     const float wx = 1.0f / (cellX_ * cellX_), wy = 1.0f / (cellY_ * cellY_);
     // A = -laplacian over the fluid cells, each face weighted by its open share (Batty et al. 2007's
     // fractions, so a body's partial cells pass less): phi = 0 in air cells and (open grid) beyond
@@ -380,15 +377,15 @@ void CoarseProjection::solve() {
         for (std::size_t c = 0; c < a.size(); ++c) s += double(a[c]) * b[c];
         return s;
     };
-    multiply(phi, ap_);
+    multiply(phi_, ap_);
     for (std::size_t c = 0; c < r_.size(); ++c) {
-        r_[c] = kind_[c] == kFluid ? rhs[c] - ap_[c] : 0.0f;
+        r_[c] = kind_[c] == kFluid ? rhs_[c] - ap_[c] : 0.0f;
         p_[c] = r_[c];
     }
-    const double bNorm = std::sqrt(dotOf(rhs, rhs));
+    const double bNorm = std::sqrt(dotOf(rhs_, rhs_));
     double rr = dotOf(r_, r_);
     if (bNorm == 0.0) {
-        std::fill(phi.begin(), phi.end(), 0.0f);
+        std::fill(phi_.begin(), phi_.end(), 0.0f);
         return;
     }
     for (int iteration = 0; iteration < kMaxIterations && std::sqrt(rr) > kTolerance * bNorm; ++iteration) {
@@ -396,8 +393,8 @@ void CoarseProjection::solve() {
         const double pap = dotOf(p_, ap_);
         if (!(pap > 0.0)) break;
         const float alpha = static_cast<float>(rr / pap);
-        for (std::size_t c = 0; c < phi.size(); ++c) {
-            phi[c] += alpha * p_[c];
+        for (std::size_t c = 0; c < phi_.size(); ++c) {
+            phi_[c] += alpha * p_[c];
             r_[c] -= alpha * ap_[c];
         }
         const double next = dotOf(r_, r_);
