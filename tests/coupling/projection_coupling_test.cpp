@@ -58,8 +58,9 @@ struct FloatingBox {
 TEST_CASE("coarse projection: a denser box floats deeper, and its lift equals its weight",
           "[coupling][projection]") {
     // The projection's pressure reaches the box through its outline, solved with the box's motion.
-    // Measured submerged fractions 0.03-0.18, 0.62-0.65 and 0.77 for r = 0.3, 0.5, 0.7 (the light box
-    // rides on the surface and rocks, so its fraction depends on the build's rounding): the cells
+    // Measured submerged fractions 0.33, 0.67 and 0.84 for r = 0.3, 0.5, 0.7, largest tilts 0.22,
+    // 0.05 and 0.20 rad (with the first version of the projection, which solved the counts at the end
+    // positions: 0.03-0.18, 0.62-0.65 and 0.77, the light box rocking by up to 0.55 rad): the cells
     // (2 h = 0.1 m) are as tall as the box, and the Clavet fluid's yield stress holds it off Archimedes
     // too (docs/solver.md). Archimedes within 0.05
     // is not asserted here (archimedes_test.cpp does, without the projection); the order and the
@@ -85,9 +86,9 @@ TEST_CASE("coarse projection: a denser box floats deeper, and its lift equals it
         CHECK(fraction > 0.0);
         if (previous >= 0.0f) CHECK(fraction > previous + 0.05);
         CHECK(lift == Approx(weight).epsilon(0.10));
-        // Floats flat. Not asserted for r = 0.3: riding on the surface 6% submerged, it rocks by up to
-        // 0.55 rad on the projection's resting jitter (docs/solver.md); a check of its last frame alone
-        // had passed or failed with the rounding of the build.
+        // Floats flat. Not asserted for r = 0.3: it measured 0.22 rad here, and up to 0.55 rad with
+        // the first version of the projection; a check of its last frame alone had passed or failed
+        // with the rounding of the build.
         if (ratio >= 0.5f) CHECK(tilt < 0.3f);
         previous = static_cast<float>(fraction);
     }

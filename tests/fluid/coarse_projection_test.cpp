@@ -202,6 +202,9 @@ TEST_CASE("projection: a collider's non-finite or empty solid pieces are ignored
             access.addSolidArea(Vec2{0.5f, 0.2f}, -1.0f, 7);  // negative area, unknown body
             body = access.addMovableBody(Vec2{0.5f, 0.2f}, nan, 1.0f);
             CHECK(body == -1);
+            // A non-finite motion would enter the solve as swept area.
+            CHECK(access.addMovableBody(Vec2{0.5f, 0.2f}, 1.0f, 1.0f, Vec2{nan, 0.0f}) == -1);
+            CHECK(access.addMovableBody(Vec2{0.5f, 0.2f}, 1.0f, 1.0f, Vec2{}, inf) == -1);
             body = access.addMovableBody(Vec2{0.5f, 0.2f}, 1.0f, 1.0f);
             access.addSolidOutline(Vec2{0.5f, 0.2f}, Vec2{0.0f, -1.0f}, nan, body);
             access.addSolidOutline(Vec2{0.5f, nan}, Vec2{0.0f, -1.0f}, 0.01f, body);

@@ -45,7 +45,8 @@ struct SolverDef {
     /// A substep whose grid would exceed max(65536, 4 x particles) cells (fluid spread very wide)
     /// skips the projection. Solids a SolidHooks collider reports (the Box2D coupling does) take no
     /// fluid and pass no flux; movable bodies feel the projection's pressure on their outline, solved
-    /// together with their motion. Off by default: a resting pool keeps a small jitter under it.
+    /// together with their motion. Off by default: under it floating boxes miss Archimedes and a
+    /// resting pool keeps a small jitter (docs/solver.md, "Why it stays off by default").
     bool coarseProjection = false;
     /// Substeps per step: 0 = adaptive (from the fastest particle and the stiffness), else fixed.
     int substeps = 0;
