@@ -74,7 +74,8 @@ float SubstepPlanner::bulkSpeed(const ParticleStore& particles, float fastest) {
 
 SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& particles,
                                  const MaterialTable& materials, Vec2 gravity, float spacing, float radius,
-                                 float compressionC, float frameDt, float fastestSpeed, float springStiffness) {
+                                 float compressionC, float frameDt, float fastestSpeed, float fastestSolidSpeed,
+                                 float springStiffness) {
     SubstepPlan p;
     const bool stiffnessLimited = solver.pressureMethod != PressureMethod::positionBased;
     const float g = length(gravity);
@@ -83,9 +84,12 @@ SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& p
 
     const float gEffective = std::max(g, kReferenceGravity);
     // With the coarse projection carrying the fluid's weight, the relaxation only has to stop moving
-    // fluid: the column it must hold is the fastest particle's stagnation head v^2 / 2g, not the depth;
-    // that sets the substeps, and the stiffness is then the stiffest they take stably.
-    const float bulk = solver.coarseProjection ? bulkSpeed(particles, fastestSpeed) : fastestSpeed;
+    // fluid: the column it must hold is the stagnation head v^2 / 2g of the flow's bulk speed (or of
+    // the fastest solid near it, which the fluid must stop too), not the depth; that sets the
+    // substeps, and the stiffness is then the stiffest they take stably.
+    const float bulk = solver.coarseProjection
+                           ? std::max(bulkSpeed(particles, fastestSpeed), fastestSolidSpeed)
+                           : fastestSpeed;
     const float head = 0.5f * bulk * bulk / gEffective;
     const float depthForStiffness =
         solver.coarseProjection ? std::min(p.depth, head) : std::max(p.depth, kMinDepthInRadii * radius);

@@ -350,7 +350,7 @@ FramePlan planFrame(World::Impl& w, float dt, SolidHooks* hooks, int forcedSubst
     FramePlan f;
     unsigned& features = f.features;
     features = sceneFeatures(w);
-    float fastest = 0.0f;
+    float fastest = 0.0f, fastestSolid = 0.0f;
     for (const Vec2& v : w.particles.velocity) fastest = std::max(fastest, dot(v, v));
     fastest = std::sqrt(fastest);
     if (hooks) {
@@ -361,7 +361,8 @@ FramePlan planFrame(World::Impl& w, float dt, SolidHooks* hooks, int forcedSubst
         reach.upper = reach.upper + Vec2{sweep, sweep};
         if (hooks->hasSolidsNear(reach)) {
             features |= kHasSolids | kHasBoundaries;
-            fastest = std::max(fastest, hooks->fastestSolidSpeed());
+            fastestSolid = hooks->fastestSolidSpeed();
+            fastest = std::max(fastest, fastestSolid);
         }
     }
     float springStiffness = w.springs.maxStiffness();
@@ -370,7 +371,7 @@ FramePlan planFrame(World::Impl& w, float dt, SolidHooks* hooks, int forcedSubst
     SolverDef solver = w.def.solver;
     if (forcedSubsteps > 0) solver.substeps = forcedSubsteps;
     f.plan = w.planner.plan(solver, w.particles, w.materials, w.def.gravity, w.spacing, w.radius, w.compressionC,
-                            dt, fastest, springStiffness);
+                            dt, fastest, fastestSolid, springStiffness);
     f.springStiffness = springStiffness;
     return f;
 }
