@@ -74,9 +74,10 @@ float SubstepPlanner::bulkSpeed(const ParticleStore& particles, float fastest) {
 
 SubstepPlan SubstepPlanner::plan(const SolverDef& solver, const ParticleStore& particles,
                                  const MaterialTable& materials, Vec2 gravity, float spacing, float radius,
-                                 float compressionC, float frameDt, float fastestSpeed, float fastestSolidSpeed,
-                                 float springStiffness) {
+                                 float compressionC, float frameDt, float fastestParticleSpeed,
+                                 float fastestSolidSpeed, float springStiffness) {
     SubstepPlan p;
+    const float fastestSpeed = std::max(fastestParticleSpeed, fastestSolidSpeed);
     const bool stiffnessLimited = solver.pressureMethod != PressureMethod::positionBased;
     const float g = length(gravity);
     const Vec2 down = g > 1e-6f ? (1.0f / g) * gravity : Vec2{0.0f, -1.0f};

@@ -32,12 +32,12 @@ struct SubstepPlan {
 
 class SubstepPlanner {
 public:
-    /// fastestSpeed: the fastest particle or solid surface near the fluid [m/s]; fastestSolidSpeed: the
-    /// fastest solid surface alone (0 without solids near) [m/s]; springStiffness: the stiffest spring
-    /// or viscoelastic material [1/s^2].
+    /// fastestParticleSpeed: the fastest particle [m/s]; fastestSolidSpeed: the fastest solid surface
+    /// near the fluid (0 without solids near) [m/s]; springStiffness: the stiffest spring or
+    /// viscoelastic material [1/s^2].
     SubstepPlan plan(const SolverDef& solver, const ParticleStore& particles, const MaterialTable& materials,
                      Vec2 gravity, float spacing, float radius, float compressionConstant, float frameDt,
-                     float fastestSpeed, float fastestSolidSpeed, float springStiffness);
+                     float fastestParticleSpeed, float fastestSolidSpeed, float springStiffness);
 
 private:
     /// Head of the deepest column: particles binned across gravity in bins one spacing wide, the

@@ -362,7 +362,6 @@ FramePlan planFrame(World::Impl& w, float dt, SolidHooks* hooks, int forcedSubst
         if (hooks->hasSolidsNear(reach)) {
             features |= kHasSolids | kHasBoundaries;
             fastestSolid = hooks->fastestSolidSpeed();
-            fastest = std::max(fastest, fastestSolid);
         }
     }
     float springStiffness = w.springs.maxStiffness();

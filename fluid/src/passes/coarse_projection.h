@@ -10,18 +10,18 @@
 // particle-in-cell fluid carries velocity; their divergence). The displacement d = -grad(phi) with
 // -laplacian(phi) = that compression removes both (Poisson, phi = 0 in empty cells, no flux through
 // the container; conjugate gradients warm-started from the last substep); every particle moves by d
-// interpolated at its position, plus the container's stop of what the faces at its walls moved into
-// them. The velocity pass then turns the move into velocity, as it does the relaxation's: the
-// projection acts as the long-range part of the pressure. The relaxation keeps the fine scale (a few
-// h). Same idea as the pressure projection of particle-in-cell fluids and the density projections of
-// grid fluids (Kugelstadt et al. 2019, "Implicit density projection for volume conserving liquids").
+// interpolated at its position, plus the cancel of the faces' mean moves at the container's walls.
+// The velocity pass then turns the move into velocity, as it does the relaxation's: the projection
+// acts as the long-range part of the pressure. The relaxation keeps the fine scale (a few h). Same
+// idea as the pressure projection of particle-in-cell fluids and the density projections of grid
+// fluids (Kugelstadt et al. 2019, "Implicit density projection for volume conserving liquids").
 //
 // Why the moves' divergence and not the particles counted at their end positions (which hold the
 // same compression): a lattice counted on a grid it is not aligned with gives each cell a count that
 // changes as the lattice slides by a fraction of a spacing, so a resting pool falling g dt^2 each
 // substep read noise as compression, and the projection turned it into velocity: 0.3-0.45 J of jitter
 // in a 500 kg pool. From the moves, a uniform fall has no divergence inside the fluid, and the pool
-// keeps 0.08 J (docs/solver.md).
+// keeps 0.12-0.15 J at its one adaptive substep (docs/solver.md).
 //
 // (Applying phi instead as a pressure through Clavet's pair displacements, which would conserve
 // momentum pair by pair, blew up: phi does not vanish at the surface particles, a cell inside the
@@ -91,7 +91,7 @@ private:
     /// rhs_ = each fluid cell's compression beyond the slack (and expansion, inside the fluid).
     void excessRhs(float slack);
     /// rhs_ += the compression this substep's moves (position - previous) and the bodies' motion bring
-    /// into each fluid cell; also the container's stop of the moves into its walls (wallX_, wallY_).
+    /// into each fluid cell; also the cancel of the faces' moves at the container's walls (wallX_, wallY_).
     void addMoveCompression(const PassContext& ctx, const std::vector<MovableBody>& bodies);
     /// The outline pieces' stencils and the bodies' inverse masses, for the coupled solve.
     void prepareBodies(const ProjectionSolids& solids, float density);
@@ -127,9 +127,9 @@ private:
     bool anchored_ = false;             ///< some of it does not yield (static, kinematic): takes up momentum
     bool wallContact_ = false;          ///< fluid lies in an edge cell of a closed grid (the walls take momentum)
     std::vector<float> phi_, rhs_, r_, p_, ap_;
-    std::vector<float> flowX_, flowY_, weightX_, weightY_;  ///< divergenceRhs: moves carried to the faces
+    std::vector<float> flowX_, flowY_, weightX_, weightY_;  ///< addMoveCompression: moves carried to the faces
     std::vector<unsigned char> knownX_, knownY_, extended_;  ///< extendIntoAir's bookkeeping
-    std::vector<float> wallX_, wallY_;  ///< the container's stop of the moves into it, per edge face [m]
+    std::vector<float> wallX_, wallY_;  ///< the cancel of each wall face's mean move [m] (0 elsewhere)
     std::vector<float> gradX_, gradY_;  ///< d on the x and y faces [m]
     std::vector<float> scaleX_, scaleY_;  ///< gradient scale of each face (0 = no flux, 1/theta at the surface)
     std::vector<Vec2> step_;            ///< each particle's displacement [m]
