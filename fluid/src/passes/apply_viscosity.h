@@ -5,8 +5,8 @@
 #include "pass_context.h"
 namespace fluid {
 
-/// Scratch of the viscosity pass.
-struct ViscosityScratch {
+/// Scratch of the viscosity pass, one per worker, each on cache lines of its own (as RelaxationScratch).
+struct alignas(64) ViscosityScratch {
     CellBuffer cell;
     std::vector<float> vx, vy, sigma, beta, mass;
 };

@@ -5,8 +5,10 @@
 #include "pass_context.h"
 namespace fluid {
 
-/// Scratch of the relaxation pass.
-struct RelaxationScratch {
+/// Scratch of the relaxation pass, one per worker, each on cache lines of its own: gather() writes the
+/// buffer's counts every cell, and where two workers' entries shared a line it crossed between the
+/// cores on every cell (dam_break 50k, 2 threads: 68 -> 60 ns per particle and substep).
+struct alignas(64) RelaxationScratch {
     CellBuffer cell;
     std::vector<float> mass;  ///< candidate masses (only when materials differ in mass)
     std::vector<float> distance, weight;  ///< per candidate r and 1 - r/h of the particle being relaxed
