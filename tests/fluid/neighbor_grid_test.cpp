@@ -99,16 +99,31 @@ TEST_CASE("grid neighbours equal brute force when far-flung points wrap the tabl
     requireSamePairs(p, 0.05f);
 }
 
-TEST_CASE("grid sorts particles so each cell is one contiguous run", "[fluid][grid]") {
+TEST_CASE("grid sorts particles so each cell is one contiguous run, in row-major order", "[fluid][grid]") {
     const std::vector<Vec2> p = randomCloud(2000, Vec2{0.0f, 0.0f}, 1.0f, 6);
     NeighborGrid g;
     g.build(p.data(), static_cast<int>(p.size()), 0.05f);
     REQUIRE(g.exact());
     std::set<std::pair<int, int>> seen;
     int covered = 0;
+    // Cell coordinates as the grid counts them: from the lowest point, in cells of h.
+    float lowX = p[0].x, lowY = p[0].y;
+    for (const Vec2& q : p) lowX = std::min(lowX, q.x), lowY = std::min(lowY, q.y);
+    const float inverseCell = 1.0f / 0.05f;
+    const fluid::CellRun* previous = nullptr;
     for (const fluid::CellRun& run : g.runs()) {
         REQUIRE(seen.insert({run.cellX, run.cellY}).second);  // each cell appears in one run only
+        REQUIRE(run.begin == (previous ? previous->end : 0));  // runs tile the sorted particles
+        REQUIRE(run.end > run.begin);
+        if (previous)  // row-major, bottom-up, left to right (RowPipeline's order)
+            REQUIRE(std::make_pair(run.cellY, run.cellX) > std::make_pair(previous->cellY, previous->cellX));
+        for (int a = run.begin; a < run.end; ++a) {  // every particle of the run lies in its cell
+            const Vec2 q = p[static_cast<std::size_t>(g.order()[static_cast<std::size_t>(a)])];
+            REQUIRE(static_cast<int>((q.x - lowX) * inverseCell) == run.cellX);
+            REQUIRE(static_cast<int>((q.y - lowY) * inverseCell) == run.cellY);
+        }
         covered += run.end - run.begin;
+        previous = &run;
     }
     REQUIRE(covered == 2000);
     // order() is a permutation.
