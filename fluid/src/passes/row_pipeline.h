@@ -19,7 +19,7 @@
 // Why strips and not single rows: a cell writes the particles of the rows above and below it, and
 // with rows dealt out one at a time every row's particles were written by both cores, so each line
 // of positions moved between the cores several times per sweep. In a strip only its edge rows are
-// shared. dam_break 50k, 10 substeps, 2 threads, at a 610-650 ns cache-line round trip: 60.3 ns
+// shared. dam_break 50k, 10 substeps, 2 threads, at a 640 ns cache-line round trip: 60.3 ns
 // per particle and substep with single rows, 61.8 with 2, 57.7 with 4, 58.2 with 8 (docs/solver.md).
 #pragma once
 
@@ -131,6 +131,7 @@ void RowPipeline::run(TaskSystem& tasks, const NeighborGrid& grid, F&& cellFn) {
                         if (j == 0 && seenTwoBelow < need) seenTwoBelow = waitFor(y - 2, need);
                         if (j == 1 && seenBelow < need) seenBelow = waitFor(y - 2, need);
                         cellFn(r, worker);
+                        // A stale (lower) progress only makes the rows above wait longer: still exact.
                         if (k + 1 == end[j])
                             progress_[static_cast<std::size_t>(y)].x.store(kDone, std::memory_order_release);
                         else if ((k - grid.rowBegin(y)) % kPublishEvery == kPublishEvery - 1)
