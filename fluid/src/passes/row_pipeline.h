@@ -111,7 +111,7 @@ void RowPipeline::run(TaskSystem& tasks, const NeighborGrid& grid, F&& cellFn) {
                 cursor[j] = grid.rowBegin(y0 + j);
                 end[j] = grid.rowBegin(y0 + j + 1);
             }
-            // Progress last read of the two rows below the strip (it only grows).
+            // Progress last read of rows y0-1 and y0-2 below the strip (it only grows).
             int seenBelow = INT_MIN, seenTwoBelow = INT_MIN;
             // The wavefront; each round jumps to the front at which some row has a cell to run.
             for (;;) {
@@ -125,11 +125,11 @@ void RowPipeline::run(TaskSystem& tasks, const NeighborGrid& grid, F&& cellFn) {
                     for (int& k = cursor[j]; k < end[j]; ++k) {
                         const CellRun& r = runs[static_cast<std::size_t>(k)];
                         if (r.cellX > t - kSkew * j) break;
-                        // Only the strip's first two rows reach rows of another strip (y0-1, y0-2).
+                        // Only the strip's first two rows reach rows of another strip: row 0 both
+                        // y0-1 and y0-2, row 1 y0-1.
                         const int need = r.cellX + 2;
-                        if (j == 0 && seenBelow < need) seenBelow = waitFor(y - 1, need);
-                        if (j == 0 && seenTwoBelow < need) seenTwoBelow = waitFor(y - 2, need);
-                        if (j == 1 && seenBelow < need) seenBelow = waitFor(y - 2, need);
+                        if (j <= 1 && seenBelow < need) seenBelow = waitFor(y0 - 1, need);
+                        if (j == 0 && seenTwoBelow < need) seenTwoBelow = waitFor(y0 - 2, need);
                         cellFn(r, worker);
                         // A stale (lower) progress only makes the rows above wait longer: still exact.
                         if (k + 1 == end[j])
